@@ -182,6 +182,17 @@ def read_table(path):
     return out
 
 
+_tables = {}
+
+
+def cached_table(path):
+    """read_table once per process (and once for the pool when the parent read it before the
+    workers were forked); callers must not change the arrays in place."""
+    if path not in _tables:
+        _tables[path] = read_table(path)
+    return _tables[path]
+
+
 def read_units(path):
     """{column: unit} from a channel CSV's first line "# units: u1,u2,..." (the output-channel
     registry's units; {} when the file has none)."""
@@ -1091,7 +1102,7 @@ def airfoil_jobs(root, refdata):
         if name.startswith("damping_map") and name.endswith(".csv"):
             jobs.append(([f"{name[:-4]}*"], plot_damping, (os.path.join(root, name),)))
     if os.path.exists(os.path.join(root, "validation", "frames.csv")):
-        jobs.append((["validation_rms_by_frame", "validation_bands", "validation_loops_*"], plot_validation, (root,)))
+        jobs += validation_jobs(root)
     jobs += mcalister_jobs(root, refdata)
     return jobs
 
@@ -1231,14 +1242,26 @@ def plot_validation(out, root):
     suptitle(fig, "Section models against the McAlister et al. (1982) NACA 0012 dynamic-stall frames "
                   "(RMS error per branch)", fontsize=10)
     out.save(fig, "validation_rms_by_frame")
-    plot_validation_bands(vdir, out)
-    plot_validation_loops(vdir, out)
+
+
+def validation_jobs(root):
+    """The validation figures as separate jobs (the error bars, the Mach bands, and the loop pages
+    of each source), so that the pool draws them side by side. loops.csv is read here, once: the
+    workers inherit the table (fork)."""
+    vdir = os.path.join(root, "validation")
+    jobs = [(["validation_rms_by_frame"], plot_validation, (root,)),
+            (["validation_bands"], plot_validation_bands, (vdir,))]
+    p = os.path.join(vdir, "loops.csv")
+    if os.path.exists(p):
+        for source in dict.fromkeys(cached_table(p)["source"]):
+            jobs.append(([f"validation_loops_{source}_*"], plot_validation_loops, (vdir, source)))
+    return jobs
 
 
 BAND_ORDER = ("M < 0.15", "0.15 <= M < 0.25", "M >= 0.25")
 
 
-def plot_validation_bands(vdir, out):
+def plot_validation_bands(out, vdir):
     """Mean RMS C_n and C_m per model and Mach band over every source (bands.json)."""
     p = os.path.join(vdir, "bands.json")
     if not os.path.exists(p):
@@ -1281,12 +1304,13 @@ def validation_loop_frames(t, source, dynamic, count=8):
     return [frames[round(i * (len(frames) - 1) / (count - 1))] for i in range(count)]
 
 
-def plot_validation_loops(vdir, out):
-    """Each model's loops against the data (loops.csv), four frames per page per source."""
+def plot_validation_loops(out, vdir, only_source=None):
+    """Each model's loops against the data (loops.csv), four frames per page per source (or of
+    only_source)."""
     p = os.path.join(vdir, "loops.csv")
     if not os.path.exists(p):
         return
-    t = read_table(p)
+    t = dict(cached_table(p))
     t["frame"] = [str(f).split(".")[0] if not isinstance(f, str) else f for f in t["frame"]]
     key = list(zip(t["source"], t["frame"], t["model"], t["branch"]))
     index = {}
@@ -1303,6 +1327,8 @@ def plot_validation_loops(vdir, out):
     else:
         dynamic = set(zip(t["source"], t["frame"]))
     for source in dict.fromkeys(t["source"]):
+        if only_source is not None and source != only_source:
+            continue
         frames = validation_loop_frames(t, source, dynamic)
         for page in range(0, len(frames), 4):
             name = f"validation_loops_{source}_{page // 4 + 1}"
@@ -1581,17 +1607,38 @@ def _run(job):
     return out.written
 
 
+# Relative drawing cost of a job (CPU seconds of one process on the main job's output, 2-core
+# machine): the pool takes the costly jobs first, so that no worker is left with a long one at
+# the end while the other idles. Jobs not listed count 0.3.
+JOB_COST = {"study_blade": 1.0, "plot_mcalister_page": 0.8, "manoeuvre_loads": 0.7, "plot_disc": 0.8,
+            "plot_validation_loops": 1.5, "plot_loops_k": 0.5, "manoeuvre_lift_moment": 0.4,
+            "sweep_moments": 0.5, "amplitude_figure": 0.4, "plot_mode_shapes": 0.45, "plot_validation": 0.4,
+            "moment_panels": 0.3, "plot_damping": 0.3, "plot_loops_over_k": 0.33, "manoeuvre_revolutions": 0.25,
+            "sweep_cases": 0.18, "plot_fan": 0.17, "manoeuvre_history": 0.13}
+
+
+def prepare(dpi):
+    """Figures are made at the PNG's resolution (figure.dpi): the renderer of the layout pass
+    (tight_layout) is then the one savefig draws with, and the text extents it measured are
+    reused instead of measured again at another resolution (8 % less CPU on the study figures)."""
+    matplotlib.rcParams["figure.dpi"] = dpi
+
+
 def plot(dir_, refdata=None, out_dir=None, data=False, quiet=False, dpi=DPI, only=None, jobs=0):
     """Draws every figure DIR supports (or those whose names match a pattern of `only`) in a pool
     of `jobs` processes (0: one per core); returns the PNG paths, in a fixed order."""
+    prepare(dpi)
     out = Output(out_dir or os.path.join(dir_, "figures"), data, quiet, dpi, only)
     todo = [j for j in collect(dir_, refdata, out) if any(j[0].wants(n) or "*" in n for n in j[1])]
     workers = jobs or os.cpu_count() or 1
     if workers > 1 and len(todo) > 1:
         # fork: the workers inherit matplotlib (imported once) and the tables read so far.
+        # Costly jobs first (one at a time per worker); the results are put back in job order.
         ctx = multiprocessing.get_context("fork")
+        order = sorted(range(len(todo)), key=lambda i: -JOB_COST.get(todo[i][2].__name__, 0.3))
         with concurrent.futures.ProcessPoolExecutor(min(workers, len(todo)), mp_context=ctx) as pool:
-            written = list(pool.map(_run, todo))
+            futures = {i: pool.submit(_run, todo[i]) for i in order}
+            written = [futures[i].result() for i in range(len(todo))]
     else:
         written = [_run(j) for j in todo]
     paths = [p for w in written for p in w]
