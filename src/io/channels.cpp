@@ -3,13 +3,17 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <iterator>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "io/number_text.hpp"
 #include "rotor/harmonics.hpp"
 #include "rotor/lag_damper.hpp"
 
@@ -90,6 +94,15 @@ StationWeight station_weight(const RotorModel& m, double r) {
 
 std::string station_tag(double rR) { return fmt::format("{:.2f}R", rR); }
 
+// The bending-station moments of each kept record (Mtor, Mflat_fs, Medge_fs, Mtor_fs).
+struct BendMemo {
+  struct Entry {
+    bool done = false;
+    std::array<double, 4> v{};
+  };
+  std::vector<Entry> entries;  // by record index
+};
+
 }  // namespace
 
 struct ChannelRegistry::Group {
@@ -133,6 +146,9 @@ ChannelRegistry::ChannelRegistry(const RotorModel& m, const std::vector<std::str
   // Bending stations: precomputed quadratures (shared by the blades).
   std::vector<std::shared_ptr<rotor::SectionLoadPoint>> bend;
   for (double rR : out.bending_stations_R) bend.push_back(std::make_shared<rotor::SectionLoadPoint>(m, rR * m.radius));
+  // Per bending station, its four moments by kept record (OutputSample::record), shared by the blades.
+  std::vector<std::shared_ptr<BendMemo>> bend_memo;
+  for (std::size_t b = 0; b < bend.size(); ++b) bend_memo.push_back(std::make_shared<BendMemo>());
   std::vector<StationWeight> aw;
   for (double rR : out.airload_stations_R) aw.push_back(station_weight(m, rR * m.radius));
 
@@ -275,13 +291,29 @@ ChannelRegistry::ChannelRegistry(const RotorModel& m, const std::vector<std::str
            {"Mflat_fs_" + t, Quantity::Moment, "flatwise bending moment at " + t + " by force summation, principal axes"},
            {"Medge_fs_" + t, Quantity::Moment, "edgewise bending moment at " + t + " by force summation, principal axes"},
            {"Mtor_fs_" + t, Quantity::Moment, "torsion moment at " + t + " by force summation, about the deflected elastic axis"}},
-          k, BH, [p, k](const OutputSample& s, double* v) {
+          k, BH, [p, k, memo = bend_memo[b]](const OutputSample& s, double* v) {
+            // Every blade passes through the same kept records: a record's moments are computed
+            // once, for the first blade that reaches it (the same function of the same state).
+            BendMemo::Entry* e = nullptr;
+            if (k < static_cast<int>(s.record.size()) && s.record[k] >= 0) {
+              const auto r = static_cast<std::size_t>(s.record[k]);
+              if (memo->entries.size() <= r) memo->entries.resize(r + 1);
+              e = &memo->entries[r];
+              if (e->done) {
+                std::copy(e->v.begin(), e->v.end(), v);
+                return;
+              }
+            }
             const Eigen::Vector3d d = p->moments_deflection(s.blades[k]);
             const Eigen::Vector3d f = p->moments_force_summation(s.blades[k]);
             v[0] = d[2];
             v[1] = f[0];
             v[2] = f[1];
             v[3] = f[2];
+            if (e) {
+              std::copy(v, v + 4, e->v.begin());
+              e->done = true;
+            }
           });
     }
     // Root shears at the hinge, rotating frame, and moments about the blade's hinge axes (blade 0
@@ -449,12 +481,14 @@ ChannelTable run_channel_table(const RotorModel& m, const rotor::RunSummary& run
   OutputSample s;
   s.blades.resize(b);
   s.outputs.resize(b);
+  s.record.resize(b);
   std::vector<double> row;
   for (int i = 0; i < M; ++i) {
     s.psi = rec[i]->out.psi;
     s.time = rec[i]->out.time;
     for (int k = 0; k < b; ++k) {
-      const auto& r = *rec[(i + static_cast<int>(std::lround(static_cast<double>(k) * N / b))) % M];
+      s.record[k] = (i + static_cast<int>(std::lround(static_cast<double>(k) * N / b))) % M;
+      const auto& r = *rec[s.record[k]];
       s.blades[k] = rotor::blade_state(r, run.inputs.controls, r.out.psi, m.omega);
       s.outputs[k] = &r.out;
     }
@@ -466,13 +500,20 @@ ChannelTable run_channel_table(const RotorModel& m, const rotor::RunSummary& run
 }
 
 namespace {
-std::string fmt_value(const ChannelInfo& c, double v) {
-  if (c.si_name == "psi_deg") return fmt::format("{:.4f}", v);
-  if (c.si_name == "time_s") return fmt::format("{:.6f}", v);
-  if (c.decimals >= 0) return fmt::format("{:.{}f}", v, c.decimals);
-  return fmt::format("{:.{}g}", v, c.digits);
-}
 bool in_file(const ChannelInfo& c, const std::string& f) { return std::find(c.files.begin(), c.files.end(), f) != c.files.end(); }
+
+// How a column's values are written: psi with 4 decimals, time with 6, a channel's own fixed
+// decimals, or its significant digits.
+struct ColumnFormat {
+  bool fixed = false;  // {:.Nf} (else {:.Ng})
+  int n = 7;
+};
+ColumnFormat column_format(const ChannelInfo& c) {
+  if (c.si_name == "psi_deg") return {true, 4};
+  if (c.si_name == "time_s") return {true, 6};
+  if (c.decimals >= 0) return {true, c.decimals};
+  return {false, c.digits};
+}
 }  // namespace
 
 std::string channel_csv(const ChannelTable& t, const std::string& file) {
@@ -480,16 +521,19 @@ std::string channel_csv(const ChannelTable& t, const std::string& file) {
   for (std::size_t c = 0; c < t.info.size(); ++c)
     if (in_file(t.info[c], file)) cols.push_back(c);
   std::string units = "# units:", head;
+  std::vector<ColumnFormat> form;
   for (std::size_t k = 0; k < cols.size(); ++k) {
     units += (k ? "," : " ") + t.info[cols[k]].unit;
     head += (k ? "," : "") + t.info[cols[k]].name;
+    form.push_back(column_format(t.info[cols[k]]));
   }
   std::string s = units + "\n" + head + "\n";
   const std::size_t n = t.psi.size();
+  s.reserve(s.size() + n * cols.size() * 14);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
       if (k) s += ',';
-      s += fmt_value(t.info[cols[k]], t.columns[cols[k]][i]);
+      append_number(s, t.columns[cols[k]][i], form[k].fixed, form[k].n);
     }
     s += '\n';
   }
@@ -499,10 +543,12 @@ std::string channel_csv(const ChannelTable& t, const std::string& file) {
 std::string harmonics_csv(const ChannelTable& t, int nmax) {
   std::string s = "# units: -,-,(the channel's unit),deg,-\n# x(psi) = A_0 + sum_n A_n cos(n psi - phase_n), psi the "
                   "azimuth of blade 0 (psi_deg), over the kept revolutions\nchannel,harmonic,amplitude,phase_deg,unit\n";
+  const rotor::HarmonicBasis basis = rotor::harmonic_basis(t.psi, nmax);  // shared by every channel
+  auto out = std::back_inserter(s);
   for (std::size_t c = 0; c < t.info.size(); ++c) {
     if (!t.info[c].periodic) continue;
-    for (const auto& h : rotor::harmonic_analysis(t.psi, t.columns[c], nmax))
-      s += fmt::format("{},{},{:.7g},{:.4f},{}\n", t.info[c].name, h.n, h.amplitude, h.phase_deg, t.info[c].unit);
+    for (const auto& h : rotor::harmonic_analysis(basis, t.psi, t.columns[c], nmax))
+      fmt::format_to(out, "{},{},{:.7g},{:.4f},{}\n", t.info[c].name, h.n, h.amplitude, h.phase_deg, t.info[c].unit);
   }
   return s;
 }

@@ -40,6 +40,9 @@ struct OutputSample {
   double time = 0;   ///< s
   std::vector<rotor::BladeState> blades;           ///< every blade's state
   std::vector<const rotor::StepOutput*> outputs;   ///< every blade's step output
+  /// Each blade's record among the kept records of a run (run_channel_table), so that work done
+  /// for one record is shared by the blades that pass through it; empty (or -1): no sharing.
+  std::vector<int> record;
 };
 
 class ChannelRegistry {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@
 #include "core/units.hpp"
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
+#include "io/number_text.hpp"
 #include "rotor/energy.hpp"
 #include "rotor/station_aero.hpp"
 #include "io/plausibility.hpp"
@@ -364,10 +366,10 @@ void write_run_outputs(const std::string& dir, const RotorModel& m, const rotor:
     std::string t = u + "\n" + h + "\n";
     std::vector<double> cum(work.modes.size(), 0.0);
     for (std::size_t k = 0; k < N && static_cast<Eigen::Index>(k) < work.step_J.rows(); ++k) {
-      t += fmt::format("{:.4f}", std::fmod(run.last_rev[k].out.psi / deg, 360.0));
+      fmt::format_to(std::back_inserter(t), "{:.4f}", std::fmod(run.last_rev[k].out.psi / deg, 360.0));
       for (std::size_t i = 0; i < work.modes.size(); ++i) {
         cum[i] += work.step_J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i));
-        t += fmt::format(",{:.7g},{:.7g}", work.step_J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)), cum[i]);
+        fmt::format_to(std::back_inserter(t), ",{:.7g},{:.7g}", work.step_J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)), cum[i]);
       }
       t += "\n";
     }
@@ -381,10 +383,13 @@ void write_run_outputs(const std::string& dir, const RotorModel& m, const rotor:
     s += "\npsi_deg";
     for (const auto& st : m.stations) s += fmt::format(",r{:.4f}", st.r / m.radius);
     s += "\n";
-    for (std::size_t k = 0; k < run.last_rev.size(); ++k) {
+    for (std::size_t k = 0; k < run.last_rev.size(); ++k) {  // formatted in place: no string per value
       const auto& rec = run.last_rev[k];
-      s += fmt::format("{:.4f}", std::fmod(rec.out.psi / deg, 360.0));
-      for (std::size_t j = 0; j < rec.stations.size(); ++j) s += fmt::format(",{:.6g}", get(k, j));
+      append_number(s, std::fmod(rec.out.psi / deg, 360.0), true, 4);
+      for (std::size_t j = 0; j < rec.stations.size(); ++j) {
+        s += ',';
+        append_number(s, get(k, j), false, 6);
+      }
       s += "\n";
     }
     put(("disc_" + name + ".csv").c_str(), s);

@@ -19,6 +19,7 @@
 #include "rotor/energy.hpp"
 #include "rotor/harmonics.hpp"
 #include "rotor/lag_damper.hpp"
+#include "rotor/section_loads.hpp"
 #include "rotor/solve.hpp"
 #include "rotor/station_aero.hpp"
 
@@ -276,6 +277,60 @@ TEST(Harmonics, AnalysisReconstructsTheSignal) {
   }
   const std::string csv = io::harmonics_csv(t, 10);
   EXPECT_NE(csv.find("\nchannel,harmonic,amplitude,phase_deg"), std::string::npos);
+}
+
+// The output work shared across channels and blades gives exactly the values computed one by
+// one: the harmonics of a channel from the shared cos/sin basis equal the plain Fourier sums
+// (same terms, same order: bit for bit), and the bending-station moments of every blade, which
+// run_channel_table computes once per kept record, equal those of the blade's own state.
+TEST(Harmonics, SharedWorkGivesTheValuesComputedOneByOne) {
+  YAML::Node d = deck();
+  short_run(d);
+  d["outputs"]["revolutions"] = 2;
+  const auto m = build_rotor_model(config(d));
+  const RunSummary r = run(*m);
+  const io::ChannelTable t = io::run_channel_table(*m, r);
+  const auto& x = column(t, "root_moment_Nm");
+  const HarmonicBasis basis = harmonic_basis(t.psi, 10);
+  const auto h = harmonic_analysis(basis, t.psi, x, 10);
+  ASSERT_EQ(h.size(), 11u);
+  const double M = static_cast<double>(x.size());
+  for (int n = 0; n <= 10; ++n) {
+    double a = 0, b = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      a += x[i] * std::cos(n * t.psi[i]);
+      b += x[i] * std::sin(n * t.psi[i]);
+    }
+    if (n == 0) {
+      EXPECT_EQ(h[0].amplitude, a / M);
+    } else {
+      a *= 2.0 / M;
+      b *= 2.0 / M;
+      EXPECT_EQ(h[n].amplitude, std::hypot(a, b)) << n;
+      EXPECT_EQ(h[n].phase_deg, std::atan2(b, a) / deg) << n;
+    }
+  }
+  // A shorter channel than the basis: its own samples' harmonics, as without a basis.
+  const std::vector<double> head(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2));
+  const auto hh = harmonic_analysis(basis, t.psi, head, 10), hd = harmonic_analysis(t.psi, head, 10);
+  ASSERT_EQ(hh.size(), hd.size());
+  for (std::size_t n = 0; n < hh.size(); ++n) EXPECT_EQ(hh[n].amplitude, hd[n].amplitude);
+
+  const auto rec = io::kept_records(r);
+  const int Mr = static_cast<int>(rec.size()), N = m->steps_per_rev, nb = m->config.blade.rotor.blades;
+  ASSERT_EQ(Mr, 2 * N);
+  const SectionLoadPoint p(*m, 0.46 * m->radius);
+  for (int k : {0, 2, 4}) {
+    const std::string sfx = k ? fmt::format("_b{}", k) : std::string();
+    const auto& flat = column(t, "Mflat_fs_0.46R_Nm" + sfx);
+    const auto& tor = column(t, "Mtor_0.46R_Nm" + sfx);
+    for (int i = 0; i < Mr; i += 7) {
+      const auto& rc = *rec[(i + static_cast<int>(std::lround(static_cast<double>(k) * N / nb))) % Mr];
+      const BladeState s = blade_state(rc, r.inputs.controls, rc.out.psi, m->omega);
+      EXPECT_EQ(flat[i], p.moments_force_summation(s)[0]) << k << " " << i;
+      EXPECT_EQ(tor[i], p.moments_deflection(s)[2]) << k << " " << i;
+    }
+  }
 }
 
 // The aerodynamic work on a torsion mode (rotor/energy.hpp) equals the change of its modal energy
