@@ -16,6 +16,7 @@
 // written in one order so that both models give the same bits as before the factoring.
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "airfoil/lb_static.hpp"
@@ -123,41 +124,127 @@ struct Rates {
   double dqdt;  ///< (q_n - q_{n-1}) / dt, 1/s
 };
 
-/// One step of the indicial recursions: the circulatory deficiencies X1, X2, Zq (LB89 Eq. 4, in
-/// semichords ds = 2 U dt / c with the compressible rates b_i beta^2) and the noncirculatory
-/// deficiencies and loads (LB89 Eqs. 8-12, with rate differences so that dt may vary; T_I = c/a
-/// in s). Reads the previous alpha, alpha34, q and rates from `s` and leaves them there.
-inline Rates advance_indicial(std::span<double> s, const Indicial& k, const KFactors& kf, double alpha,
-                              double a34, double q, double beta2, double ds, double dt, double TI,
-                              double cu) {
+/// The lag exponentials of one step of the indicial recursions, exp(-h) of the mid-point rule
+/// for each pole: circulatory e1, e2, e5 (LB89 Eq. 4, in semichords ds = 2 U dt / c with the
+/// compressible rates b_i beta^2) and noncirculatory ea, eq, em, e3, e4 (LB89 Eqs. 8-12, in
+/// units of T_I = c/a, s). They depend on the Mach number, c/U and dt only (StepCache).
+struct IndicialExp {
+  double e1, e2, e5;          ///< circulatory X1, X2, Zq, [-]
+  double ea, eq, em, e3, e4;  ///< noncirculatory Da, Dq, Dqm, Dm3, Dm4, [-]
+};
+inline IndicialExp indicial_exponentials(const Indicial& k, const KFactors& kf, double beta2, double ds, double dt,
+                                         double TI) {
+  IndicialExp e;
+  e.e1 = std::exp(-0.5 * k.b1 * beta2 * ds);
+  e.e2 = std::exp(-0.5 * k.b2 * beta2 * ds);
+  e.e5 = std::exp(-0.5 * k.b5 * beta2 * ds);
+  const double hti = 0.5 * dt / TI;  // half step in units of T_I
+  e.ea = std::exp(-hti * kf.ika);
+  e.eq = std::exp(-hti * kf.ikq);
+  e.em = std::exp(-hti * kf.ikqm);
+  e.e3 = std::exp(-hti * kf.ikam * (1.0 / kB3));
+  e.e4 = std::exp(-hti * kf.ikam * (1.0 / kB4));
+  return e;
+}
+
+/// One step of the indicial recursions: the circulatory deficiencies X1, X2, Zq (LB89 Eq. 4)
+/// and the noncirculatory deficiencies and loads (LB89 Eqs. 8-12, with rate differences so that
+/// dt may vary) with the exponentials `e` of the step, idt = 1/dt (1/s), cu = c/U (s) and the
+/// K factors ka, kq, kqm, kam. Reads the previous alpha, alpha34, q and rates from `s` and
+/// leaves them there.
+inline Rates advance_indicial(std::span<double> s, const Indicial& k, double ka, double kq, double kqm, double kam,
+                              const IndicialExp& e, double alpha, double a34, double q, double idt, double cu) {
   const double da34 = a34 - s[kAlpha34];
-  const double e1 = std::exp(-0.5 * k.b1 * beta2 * ds);
-  const double e2 = std::exp(-0.5 * k.b2 * beta2 * ds);
-  const double e5 = std::exp(-0.5 * k.b5 * beta2 * ds);
+  const double e1 = e.e1, e2 = e.e2, e5 = e.e5;
   s[kX1] = s[kX1] * e1 * e1 + k.A1 * da34 * e1;
   s[kX2] = s[kX2] * e2 * e2 + k.A2 * da34 * e2;
   s[kZq] = s[kZq] * e5 * e5 + (q - s[kQ]) * e5;
 
-  const double idt = 1.0 / dt;
   const double dadt = (alpha - s[kAlpha]) * idt;
   const double dqdt = (q - s[kQ]) * idt;
-  const double hti = 0.5 * dt / TI;  // half step in units of T_I
-  const double ea = std::exp(-hti * kf.ika);
-  const double eq = std::exp(-hti * kf.ikq);
-  const double em = std::exp(-hti * kf.ikqm);
+  const double ea = e.ea, eq = e.eq, em = e.em, e3 = e.e3, e4 = e.e4;
   s[kDa] = s[kDa] * ea * ea + (dadt - s[kDadt]) * ea;
   s[kDq] = s[kDq] * eq * eq + (dqdt - s[kDqdt]) * eq;
   s[kDqm] = s[kDqm] * em * em + (dqdt - s[kDqdt]) * em;
-  const double e3 = std::exp(-hti * kf.ikam * (1.0 / kB3));
-  const double e4 = std::exp(-hti * kf.ikam * (1.0 / kB4));
   s[kDm3] = s[kDm3] * e3 * e3 + (dadt - s[kDadt]) * e3;
   s[kDm4] = s[kDm4] * e4 * e4 + (dadt - s[kDadt]) * e4;
   // (4 K_a T_I / M)(..) with T_I / M = c / U.
-  s[kCnI] = 4.0 * kf.ka * cu * (dadt - s[kDa]) + kf.kq * cu * (dqdt - s[kDq]);
-  s[kCmI] = -kf.kam * cu * (kA3 * kB3 * (dadt - s[kDm3]) + kA4 * kB4 * (dadt - s[kDm4])) -
-            (7.0 / 12.0) * kf.kqm * cu * (dqdt - s[kDqm]);
+  s[kCnI] = 4.0 * ka * cu * (dadt - s[kDa]) + kq * cu * (dqdt - s[kDq]);
+  s[kCmI] = -kam * cu * (kA3 * kB3 * (dadt - s[kDm3]) + kA4 * kB4 * (dadt - s[kDm4])) -
+            (7.0 / 12.0) * kqm * cu * (dqdt - s[kDqm]);
   return {dadt, dqdt};
 }
+
+/// A memo, kept in the section's state after the model's own slots, of the step quantities
+/// that depend only on the Mach number, c/U and dt -- the semichords of the step, 1/dt, the K
+/// factors and the nine lag exponentials of fixed time constants -- plus the last argument and
+/// value of the two exponentials whose time constants switch (T_f, T_v). A step whose
+/// (M, c/U, dt) equal the memo's key bit for bit reuses the values, which are then the very
+/// numbers the step would compute: the results do not change, only the work (a rotor in
+/// hover, a section at constant speed). Any other key recomputes them. The key starts as NaN
+/// (equal to nothing), so a settled state always recomputes.
+namespace cache {
+enum Slot : std::size_t {
+  kMach,    ///< key: Mach number, [-]
+  kCu,      ///< key: c/U, s
+  kDt,      ///< key: dt, s
+  kDs,      ///< 2 dt / (c/U), semichords
+  kIdt,     ///< 1/dt, 1/s
+  kKa, kKq, kKqm, kKam,  ///< K factors (KFactors), [-]
+  kE1, kE2, kE5, kEa, kEq, kEm, kE3, kE4,  ///< IndicialExp, [-]
+  kEp,      ///< pressure lag exp(-hds / T_p), [-]
+  kEx,      ///< the model's extra fixed lag (sgc: the incidence lag exp(-hds / T_alpha)), [-]
+  kFArg,    ///< last argument of the boundary-layer lag exponential, [-] (NaN: none)
+  kEf,      ///< exp(kFArg), [-]
+  kVArg,    ///< last argument of the vortex-lift decay exponential, [-] (NaN: none)
+  kEv,      ///< exp(kVArg), [-]
+  kSize
+};
+/// Marks a memo at `c` (kSize doubles) empty.
+inline void clear(double* c) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  c[kMach] = c[kCu] = c[kDt] = nan;
+  c[kFArg] = c[kVArg] = nan;
+}
+/// exp(arg) through the memo pair (arg at c[slot_arg], value at c[slot_arg + 1]).
+inline double exp_memo(double* c, std::size_t slot_arg, double arg) {
+  if (!(arg == c[slot_arg])) {
+    c[slot_arg] = arg;
+    c[slot_arg + 1] = std::exp(arg);
+  }
+  return c[slot_arg + 1];
+}
+/// Recomputes the memo at `c` for the key (M, cu, dt) -- cu = c/U in s, dt > 0 in s -- with
+/// the model's indicial constants `k`, pressure-lag rate itp = 1/T_p and extra lag rate itx
+/// (sgc's 1/T_alpha; 0 without one), in the operations and order of the step itself: T_I =
+/// c/a = cu M with a floor that keeps exp(-dt/T_I) defined at M = 0 (the loads there are the
+/// quasi-steady limits, independent of T_I).
+inline void fill(double* c, const Indicial& k, double M, double cu, double dt, double itp, double itx) {
+  const double beta2 = 1.0 - M * M;
+  const double ds = 2.0 * dt / cu;  // semichords travelled
+  const double TI = cu * (M < 1e-4 ? 1e-4 : M);
+  const KFactors kf = k_factors(M, std::sqrt(beta2), k);
+  const IndicialExp e = indicial_exponentials(k, kf, beta2, ds, dt, TI);
+  const double hds = 0.5 * ds;
+  c[kMach] = M; c[kCu] = cu; c[kDt] = dt;
+  c[kDs] = ds;
+  c[kIdt] = 1.0 / dt;
+  c[kKa] = kf.ka; c[kKq] = kf.kq; c[kKqm] = kf.kqm; c[kKam] = kf.kam;
+  c[kE1] = e.e1; c[kE2] = e.e2; c[kE5] = e.e5;
+  c[kEa] = e.ea; c[kEq] = e.eq; c[kEm] = e.em; c[kE3] = e.e3; c[kE4] = e.e4;
+  c[kEp] = std::exp(-hds * itp);
+  c[kEx] = itx != 0.0 ? std::exp(-hds * itx) : 0.0;
+  c[kFArg] = c[kVArg] = std::numeric_limits<double>::quiet_NaN();
+}
+/// The memo at `c` for (M, cu, dt): reused when the key matches bit for bit, else refilled.
+inline void update(double* c, const Indicial& k, double M, double cu, double dt, double itp, double itx) {
+  if (!(c[kMach] == M && c[kCu] == cu && c[kDt] == dt)) fill(c, k, M, cu, dt, itp, itx);
+}
+/// The memo's exponentials as IndicialExp.
+inline IndicialExp exponentials(const double* c) {
+  return {c[kE1], c[kE2], c[kE5], c[kEa], c[kEq], c[kEm], c[kE3], c[kE4]};
+}
+}  // namespace cache
 
 /// The potential normal force after advance_indicial and its lagged value.
 struct Potential {
@@ -165,14 +252,12 @@ struct Potential {
   double cnc;      ///< circulatory C_nC = C_na (alpha_E - alpha0) (LB89 Eq. 5), [-]
   double cnprime;  ///< lagged potential C_n' = C_nP - Dp (LB89 Eq. 16), [-]
 };
-/// C_nP = C_nC + C_nI and its pressure lag (LB89 Eqs. 14-16) over half a step hds (semichords)
-/// with itp = 1 / T_p; updates s[kDp] and s[kCnP].
-inline Potential potential_cn(std::span<double> s, double a34, double cn_alpha, double alpha0, double hds,
-                              double itp) {
+/// C_nP = C_nC + C_nI and its pressure lag (LB89 Eqs. 14-16) with ep = exp(-hds / T_p) over
+/// the half step hds (semichords); updates s[kDp] and s[kCnP].
+inline Potential potential_cn(std::span<double> s, double a34, double cn_alpha, double alpha0, double ep) {
   const double ae = a34 - s[kX1] - s[kX2] - alpha0;
   const double cnc = cn_alpha * ae;
   const double cnp = cnc + s[kCnI];
-  const double ep = std::exp(-hds * itp);
   s[kDp] = s[kDp] * ep * ep + (cnp - s[kCnP]) * ep;
   s[kCnP] = cnp;
   return {ae, cnc, cnp - s[kDp]};
@@ -183,10 +268,9 @@ struct Lagged {
   double fpp;  ///< f'' = f' - Df clamped to [0, 1], [-]
   double sf;   ///< sqrt f'', [-]
 };
-/// Boundary-layer lag on the separation point (LB89 Eq. 18) over half a step hds (semichords)
-/// with itf = 1 / T_f as the model modifies it; stores f' = fp and updates s[kDf].
-inline Lagged lag_separation_point(std::span<double> s, double fp, double hds, double itf) {
-  const double ef = std::exp(-hds * itf);
+/// Boundary-layer lag on the separation point (LB89 Eq. 18) with ef = exp(-hds / T_f), T_f as
+/// the model modifies it; stores f' = fp and updates s[kDf].
+inline Lagged lag_separation_point(std::span<double> s, double fp, double ef) {
   s[kDf] = s[kDf] * ef * ef + (fp - s[kFp]) * ef;
   s[kFp] = fp;
   const double fpp = clamp01(fp - s[kDf]);

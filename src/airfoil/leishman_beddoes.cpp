@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <fmt/format.h>
 
 #include "airfoil/lb_attached.hpp"
@@ -173,11 +174,12 @@ void LeishmanBeddoes::settle(const SectionInput& in, double alpha, std::span<dou
   s[kFp] = table1(&MachRow::f, m, s[kCnP] / m.cn_alpha + m.alpha0);
   s[kCv] = vortex_feed(cnc, std::sqrt(s[kFp]));
   s[kMode] = 0.0;
+  cache::clear(s.data() + kStateSize);
 }
 
 void LeishmanBeddoes::init(const SectionInput& in, std::span<double> state) const {
   validate_input(in);
-  check_state_size(state.size(), kStateSize);
+  check_state_size(state.size(), state_size());
   const double a = wrap_angle(in.alpha);
   if (std::abs(a) > ho1_) {
     settle(in, std::clamp(a, -ho1_, ho1_), state);
@@ -204,7 +206,9 @@ SectionCoeffs LeishmanBeddoes::output(const SectionInput& in, std::span<const do
   o.cm = m.cm0 + cp * cnf + a.cmq + s[kCmI] - s[kXv] * cnv;     // LB89 Eqs. 19, 22
   // Chord force: static table value plus the LB increment over its static-conditions value
   // (LB89 Eq. 20), so that quasi-static C_l and C_d reproduce the table.
-  const double cc = table1(&MachRow::cc_d, m, alpha) + k.eta * m.cn_alpha * ae * ae * sf;
+  // (table1, written out so that the step inlines the lookup)
+  const double cc = grid_lookup(&MachRow::cc_d, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_) +
+                    k.eta * m.cn_alpha * ae * ae * sf;
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   o.cl = o.cn * ca + cc * sa;
   o.cd = o.cn * sa - cc * ca;
@@ -220,7 +224,7 @@ SectionCoeffs LeishmanBeddoes::output(const SectionInput& in, std::span<const do
 
 SectionCoeffs LeishmanBeddoes::step(const SectionInput& in, std::span<double> s) const {
   check_step_input(in);
-  check_state_size(s.size(), kStateSize);
+  check_state_size(s.size(), state_size());
   const double alpha = (in.alpha >= -kPi && in.alpha < kPi) ? in.alpha : wrap_angle(in.alpha);
   if (in.dt == 0.0) {
     SectionInput w = in;
@@ -237,29 +241,26 @@ SectionCoeffs LeishmanBeddoes::step(const SectionInput& in, std::span<double> s)
 
   const LBConstants& k = opt_.k;
   const Interp m = at_mach(in.mach);
-  const double M = in.mach;
-  const double beta2 = 1.0 - M * M;
-  const double beta = std::sqrt(beta2);
-  const double dt = in.dt;
   const double cu = in.chord / in.U;
-  const double ds = 2.0 * dt / cu;  // semichords travelled
-  // T_I = c / a = c M / U; a floor keeps exp(-dt/T) defined at M = 0 (the loads there are
-  // the quasi-steady limits, independent of T_I).
-  const double TI = cu * std::max(M, 1e-4);
-  const KFactors kf = k_factors(M, beta, indicial(k));
+  // The quantities of (M, c/U, dt): the semichords ds, 1/dt, the K factors and the fixed-time-
+  // constant lag exponentials, reused from the memo when this section's last step had the same.
+  double* c = s.data() + kStateSize;
+  cache::update(c, indicial(k), in.mach, cu, in.dt, inv_.tp, 0.0);
+  const double ds = c[cache::kDs];  // semichords travelled
 
   const double a34 = alpha + (in.alpha_three_quarter() - in.alpha);
   const double q = cu * in.alpha_dot;
 
   // Circulatory and noncirculatory indicial loads (LB89 Eqs. 4, 8-12).
-  const Rates rates = advance_indicial(s, indicial(k), kf, alpha, a34, q, beta2, ds, dt, TI, cu);
+  const Rates rates = advance_indicial(s, indicial(k), c[cache::kKa], c[cache::kKq], c[cache::kKqm], c[cache::kKam],
+                                       cache::exponentials(c), alpha, a34, q, c[cache::kIdt], cu);
 
   // Potential C_n and its pressure lag (LB89 Eqs. 14-16).
   const double hds = 0.5 * ds;
-  const Potential p = potential_cn(s, a34, m.cn_alpha, m.alpha0, hds, inv_.tp);
+  const Potential p = potential_cn(s, a34, m.cn_alpha, m.alpha0, c[cache::kEp]);
   const double cnc = p.cnc, cnprime = p.cnprime;
   const double alpha_f = cnprime / m.cn_alpha + m.alpha0;
-  const double fp = table1(&MachRow::f, m, alpha_f);
+  const double fp = grid_lookup(&MachRow::f, *m.r0, *m.r1, m.t, alpha_f, alpha_lo_, inv_alpha_step_, n_alpha_);
 
   // Leading-edge separation criterion and vortex time (LB89 section 4; reset rules).
   const bool pos = cnprime >= 0.0;
@@ -275,12 +276,13 @@ SectionCoeffs LeishmanBeddoes::step(const SectionInput& in, std::span<double> s)
   else if (!separated && fp > s[kFp] - s[kDf]) itf = inv_.tf_reattach;
 
   // Boundary-layer lag on f (LB89 Eq. 18).
-  const double cv = vortex_feed(cnc, lag_separation_point(s, fp, hds, itf).sf);  // LB89 Eq. 21
+  const double ef = cache::exp_memo(c, cache::kFArg, -hds * itf);
+  const double cv = vortex_feed(cnc, lag_separation_point(s, fp, ef).sf);  // LB89 Eq. 21
 
   // Vortex lift: fed while the vortex is over the chord and growing (the increment has the
   // sign of C_v: a vortex is built by lift lost to separation, not unbuilt by reattachment),
   // decaying otherwise.
-  const double ev = std::exp(-hds * itv);
+  const double ev = cache::exp_memo(c, cache::kVArg, -hds * itv);
   const double dcv = cv - s[kCv];
   s[kCnv] = (tau <= k.Tvl && dcv * cv > 0.0) ? s[kCnv] * ev * ev + dcv * ev : s[kCnv] * ev * ev;
   s[kCv] = cv;
@@ -296,6 +298,42 @@ SectionCoeffs LeishmanBeddoes::step(const SectionInput& in, std::span<double> s)
   SectionInput w = in;
   w.alpha = alpha;
   return output(w, s, &m);
+}
+
+void LeishmanBeddoes::step_batch(const SectionBatch& in, std::span<double> state, const CoeffBatch& out) const {
+  const std::size_t ss = state_size();
+  for (std::size_t i = 0; i < in.n; ++i) out.set(i, LeishmanBeddoes::step(in.input(i), state.subspan(i * ss, ss)));
+}
+
+void LeishmanBeddoes::step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state,
+                                             const double* d_alpha_ddot, const CoeffBatch& plus,
+                                             const CoeffBatch& minus, std::span<double> scratch) const {
+  const std::size_t ss = state_size();
+  if (scratch.size() < ss) throw std::logic_error("step_batch_perturbed_b: scratch smaller than the state");
+  const std::span<double> t = scratch.first(ss);
+  for (std::size_t i = 0; i < in.n; ++i) {
+    SectionInput ip = in.input(i);
+    const double add = ip.alpha_ddot;
+    const auto s0 = state.subspan(i * ss, ss);
+    // The coefficients ignore alpha_ddot (but for B) where step() runs the L-B formulation
+    // without the static table: |alpha| <= handover_start, and with dt = 0 a state not
+    // handed over (the wrapped angle as step() takes it).
+    const double a = (ip.alpha >= -kPi && ip.alpha < kPi) ? ip.alpha : wrap_angle(ip.alpha);
+    ip.alpha_ddot = add + d_alpha_ddot[i];
+    std::copy(s0.begin(), s0.end(), t.begin());
+    const SectionCoeffs cp = LeishmanBeddoes::step(ip, t);
+    plus.set(i, cp);
+    ip.alpha_ddot = add - d_alpha_ddot[i];
+    const bool b_free = std::abs(a) <= ho0_ && (ip.dt != 0.0 || s0[kMode] == 0.0) && std::isfinite(ip.alpha_ddot);
+    if (b_free) {
+      SectionCoeffs cm = cp;
+      cm.B = ip.B();
+      minus.set(i, cm);
+    } else {
+      std::copy(s0.begin(), s0.end(), t.begin());
+      minus.set(i, LeishmanBeddoes::step(ip, t));
+    }
+  }
 }
 
 }  // namespace stallflutter::airfoil

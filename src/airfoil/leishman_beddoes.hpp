@@ -111,6 +111,8 @@ struct LBMachConstants {
 ///   kCmI       noncirculatory moment at the last step, [-]
 ///   kMode      0 = LB state evolving, 1 = handed over to the static table (|alpha| beyond
 ///              handover_end): the state is held settled at the hand-over angle
+///   then lbattached::cache::kSize doubles from kStateSize: the memo of the step quantities of
+///   (M, c/U, dt) (lb_attached.hpp), which changes the work of a step, never its results
 class LeishmanBeddoes final : public SectionModel {
  public:
   using Slot = lbattached::Slot;  // the state layout shared with lb89 (lb_attached.hpp)
@@ -120,9 +122,17 @@ class LeishmanBeddoes final : public SectionModel {
   explicit LeishmanBeddoes(std::shared_ptr<const C81Table> static_data, LBOptions options = {});
 
   std::string_view name() const override { return "lb"; }
-  std::size_t state_size() const override { return kStateSize; }
+  std::size_t state_size() const override { return kStateSize + static_cast<std::size_t>(lbattached::cache::kSize); }
   void init(const SectionInput& in, std::span<double> state) const override;
   SectionCoeffs step(const SectionInput& in, std::span<double> state) const override;
+  /// One call for the batch: step() per section without a virtual call each.
+  void step_batch(const SectionBatch& in, std::span<double> state, const CoeffBatch& out) const override;
+  /// As the default, but where the coefficients cannot depend on alpha_ddot (the L-B
+  /// formulation below handover_start: alpha_ddot enters only the static table's
+  /// quasi-steady terms and B), the `minus` step is the `plus` one with its own B.
+  void step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state, const double* d_alpha_ddot,
+                              const CoeffBatch& plus, const CoeffBatch& minus,
+                              std::span<double> scratch) const override;
 
   const LBOptions& options() const { return opt_; }
   const C81Table& static_data() const { return *table_; }

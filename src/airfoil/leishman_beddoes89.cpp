@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -276,6 +277,7 @@ void LeishmanBeddoes89::settle(const SectionInput& in, double alpha, std::span<d
   // f' = f(alpha_f) (LB89); with the incidence law f' = f(alpha'), alpha' = alpha (D_alpha = 0).
   s[kFp] = table1(&Row::f, m, incidence_ ? alpha : s[kCnP] / m.cn_alpha + m.alpha0);
   s[kCv] = vortex_feed(cnc, std::sqrt(s[kFp]));
+  cache::clear(s.data() + memo_offset());
 }
 
 void LeishmanBeddoes89::init(const SectionInput& in, std::span<double> state) const {
@@ -308,7 +310,9 @@ SectionCoeffs LeishmanBeddoes89::output(const SectionInput& in, std::span<const 
   const double cnp = s[kCnP] - s[kDp];
   const double excess = cnp >= 0.0 ? cnp - m.cn1_pos : m.cn1_neg - cnp;
   const double phi = excess > 0.0 && fpp > 0.0 ? std::pow(fpp, std::min(m.Df * excess, 1.0)) : 1.0;
-  const double cc = table1(&Row::cc_d, m, alpha) + opt_.eta * m.cn_alpha * ae * ae * sf * phi;
+  // (table1, written out so that the step inlines the lookup)
+  const double cc = grid_lookup(&Row::cc_d, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_) +
+                    opt_.eta * m.cn_alpha * ae * ae * sf * phi;
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   o.cl = o.cn * ca + cc * sa;
   o.cd = o.cn * sa - cc * ca + m.cd0;
@@ -338,26 +342,31 @@ SectionCoeffs LeishmanBeddoes89::step(const SectionInput& in, std::span<double> 
   }
   const LB89Options& k = opt_;
   const double M = in.mach;
-  const double beta2 = 1.0 - M * M;
-  const double dt = in.dt;
   const double cu = in.chord / in.U;
-  const double ds = 2.0 * dt / cu;  // semichords travelled
-  const double TI = cu * std::max(M, 1e-4);  // c/a; floor keeps exp(-dt/T_I) defined at M = 0
-  const KFactors kf = k_factors(M, std::sqrt(beta2), indicial(k));
+  // The onset law's constants at M (sgc only).
+  const OnsetAt on = incidence_ ? onset_at(m, M) : OnsetAt{};
+  // The quantities of (M, c/U, dt): the semichords ds, 1/dt, the K factors and the fixed-time-
+  // constant lag exponentials (T_p(M), sgc's T_alpha(M)), reused from the memo when this
+  // section's last step had the same.
+  double* c = s.data() + memo_offset();
+  cache::update(c, indicial(k), M, cu, in.dt, m.itp, incidence_ ? on.ita : 0.0);
+  const double ds = c[cache::kDs];  // semichords travelled
   const double a34 = w.alpha_three_quarter();
   const double q = 2.0 * (a34 - alpha);  // c theta_dot / U (zero in plunge)
 
   // Circulatory and noncirculatory indicial loads (LB89 Eqs. 4, 8-12).
-  const Rates rates = advance_indicial(s, indicial(k), kf, alpha, a34, q, beta2, ds, dt, TI, cu);
+  const Rates rates = advance_indicial(s, indicial(k), c[cache::kKa], c[cache::kKq], c[cache::kKqm], c[cache::kKam],
+                                       cache::exponentials(c), alpha, a34, q, c[cache::kIdt], cu);
 
   // Potential C_n and its pressure lag (LB89 Eqs. 14-16), T_p(M).
   const double hds = 0.5 * ds;
-  const Potential p = potential_cn(s, a34, m.cn_alpha, m.alpha0, hds, m.itp);
+  const Potential p = potential_cn(s, a34, m.cn_alpha, m.alpha0, c[cache::kEp]);
   const double cnc = p.cnc, cnprime = p.cnprime;
   double fp;
   bool separated;
   if (!incidence_) {
-    fp = table1(&Row::f, m, cnprime / m.cn_alpha + m.alpha0);  // f' = f(alpha_f)
+    const double alpha_f = cnprime / m.cn_alpha + m.alpha0;
+    fp = grid_lookup(&Row::f, *m.r0, *m.r1, m.t, alpha_f, alpha_lo_, inv_alpha_step_, n_alpha_);  // f' = f(alpha_f)
     // Leading-edge separation: C_n' > C_n1(M) (LB89 section 4).
     separated = cnprime >= 0.0 ? cnprime > m.cn1_pos : cnprime < m.cn1_neg;
   } else {
@@ -366,11 +375,10 @@ SectionCoeffs LeishmanBeddoes89::step(const SectionInput& in, std::span<double> 
     // separation point f' = f(alpha') (SGC 2008); onset when alpha' passes
     // alpha_cr = alpha_ss + (alpha_ds0 - alpha_ss) r/r0 (r < r0), alpha_ds0 (r >= r0), with r the
     // reduced pitch rate c alpha_dot/(2U) towards stall (a falling angle: the static alpha_ss).
-    const OnsetAt on = onset_at(m, M);
-    const double ea = std::exp(-hds * on.ita);
+    const double ea = c[cache::kEx];  // exp(-hds / T_alpha)
     s[kDAlpha] = s[kDAlpha] * ea * ea + (alpha - s[kAlpha]) * ea;
     const double ap = alpha - s[kDAlpha];
-    fp = table1(&Row::f, m, ap);
+    fp = grid_lookup(&Row::f, *m.r0, *m.r1, m.t, ap, alpha_lo_, inv_alpha_step_, n_alpha_);
     const bool pos = ap >= m.alpha0;
     const double r = (pos ? 0.5 : -0.5) * cu * in.alpha_dot;
     const double w = std::clamp(r * on.ir0, 0.0, 1.0);
@@ -392,12 +400,13 @@ SectionCoeffs LeishmanBeddoes89::step(const SectionInput& in, std::span<double> 
   }
 
   // Boundary-layer lag on f (LB89 Eq. 18).
-  const double cv = vortex_feed(cnc, lag_separation_point(s, fp, hds, itf).sf);  // LB89 Eq. 21
+  const double ef = cache::exp_memo(c, cache::kFArg, -hds * itf);
+  const double cv = vortex_feed(cnc, lag_separation_point(s, fp, ef).sf);  // LB89 Eq. 21
 
   // Vortex lift (LB89 Eq. 22): the increments of C_v accumulate, with decay T_v, whenever no
   // vortex is past the trailing edge (tau_v <= T_vl) -- growing while separation spreads,
   // falling (a deficit) while the flow reattaches -- and only decay once it has passed.
-  const double ev = std::exp(-hds * itv);
+  const double ev = cache::exp_memo(c, cache::kVArg, -hds * itv);
   const double dcv = cv - s[kCv];
   s[kCnv] = tau <= m.Tvl ? s[kCnv] * ev * ev + dcv * ev : s[kCnv] * ev * ev;
   s[kCv] = cv;
@@ -412,6 +421,42 @@ SectionCoeffs LeishmanBeddoes89::step(const SectionInput& in, std::span<double> 
   s[kDqdt] = rates.dqdt;
   s[kMode] = 0.0;
   return output(w, s, m);
+}
+
+void LeishmanBeddoes89::step_batch(const SectionBatch& in, std::span<double> state, const CoeffBatch& out) const {
+  const std::size_t ss = state_size();
+  for (std::size_t i = 0; i < in.n; ++i) out.set(i, LeishmanBeddoes89::step(in.input(i), state.subspan(i * ss, ss)));
+}
+
+void LeishmanBeddoes89::step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state,
+                                               const double* d_alpha_ddot, const CoeffBatch& plus,
+                                               const CoeffBatch& minus, std::span<double> scratch) const {
+  const std::size_t ss = state_size();
+  if (scratch.size() < ss) throw std::logic_error("step_batch_perturbed_b: scratch smaller than the state");
+  const std::span<double> t = scratch.first(ss);
+  for (std::size_t i = 0; i < in.n; ++i) {
+    SectionInput ip = in.input(i);
+    const double add = ip.alpha_ddot;
+    const auto s0 = state.subspan(i * ss, ss);
+    // The coefficients ignore alpha_ddot (but for B) where step() runs the L-B formulation
+    // without the static table: |alpha| <= handover_start, and with dt = 0 a state not
+    // handed over (the wrapped angle as step() takes it).
+    const double a = (ip.alpha >= -kPi && ip.alpha < kPi) ? ip.alpha : wrap_angle(ip.alpha);
+    ip.alpha_ddot = add + d_alpha_ddot[i];
+    std::copy(s0.begin(), s0.end(), t.begin());
+    const SectionCoeffs cp = LeishmanBeddoes89::step(ip, t);
+    plus.set(i, cp);
+    ip.alpha_ddot = add - d_alpha_ddot[i];
+    const bool b_free = std::abs(a) <= ho0_ && (ip.dt != 0.0 || s0[kMode] == 0.0) && std::isfinite(ip.alpha_ddot);
+    if (b_free) {
+      SectionCoeffs cm = cp;
+      cm.B = ip.B();
+      minus.set(i, cm);
+    } else {
+      std::copy(s0.begin(), s0.end(), t.begin());
+      minus.set(i, LeishmanBeddoes89::step(ip, t));
+    }
+  }
 }
 
 }  // namespace stallflutter::airfoil

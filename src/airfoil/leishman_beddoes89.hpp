@@ -142,9 +142,19 @@ class LeishmanBeddoes89 final : public SectionModel {
                              IncidenceOnsetLaw onset = {});
 
   std::string_view name() const override { return "lb89"; }
-  std::size_t state_size() const override { return incidence_ ? kStateSize + 1 : kStateSize; }
+  /// The model's slots, then the memo of the step quantities of (M, c/U, dt)
+  /// (lbattached::cache, lb_attached.hpp), which changes the work of a step, never its results.
+  std::size_t state_size() const override { return memo_offset() + lbattached::cache::kSize; }
   void init(const SectionInput& in, std::span<double> state) const override;
   SectionCoeffs step(const SectionInput& in, std::span<double> state) const override;
+  /// One call for the batch: step() per section without a virtual call each.
+  void step_batch(const SectionBatch& in, std::span<double> state, const CoeffBatch& out) const override;
+  /// As the default, but where the coefficients cannot depend on alpha_ddot (below
+  /// handover_start: alpha_ddot enters only the static table's quasi-steady terms and B), the
+  /// `minus` step is the `plus` one with its own B.
+  void step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state, const double* d_alpha_ddot,
+                              const CoeffBatch& plus, const CoeffBatch& minus,
+                              std::span<double> scratch) const override;
 
   const LB89Options& options() const { return opt_; }
   LB89MachConstants constants_at(double mach) const;
@@ -154,6 +164,8 @@ class LeishmanBeddoes89 final : public SectionModel {
   static double f_lagged(std::span<const double> s) { return s[kFp] - s[kDf]; }
 
  private:
+  /// First slot of the memo: after kStateSize and, with an onset law, kDAlpha.
+  std::size_t memo_offset() const { return incidence_ ? kStateSize + 1 : kStateSize; }
   static constexpr int kCpLevels = 40;
   struct Row {
     double cn_alpha, alpha0, cm0, cd0, cn1_pos, cn1_neg;

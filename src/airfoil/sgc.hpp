@@ -64,8 +64,9 @@ struct SgcOptions {
   void validate(const std::string& prefix = "sgc") const;
 };
 
-/// Sheng–Galbraith–Coton low-Mach model, name() == "sgc". State: lb89's 24 doubles plus the
-/// incidence deficiency D_alpha (slot LeishmanBeddoes89::kDAlpha, rad).
+/// Sheng–Galbraith–Coton low-Mach model, name() == "sgc". State: lb89's 24 doubles, the
+/// incidence deficiency D_alpha (slot LeishmanBeddoes89::kDAlpha, rad), then lb89's memo of the
+/// step quantities (lbattached::cache).
 class SgcModel final : public SectionModel {
  public:
   explicit SgcModel(std::shared_ptr<const C81Table> static_data, SgcOptions options = {});
@@ -74,6 +75,14 @@ class SgcModel final : public SectionModel {
   std::size_t state_size() const override { return core_->state_size(); }
   void init(const SectionInput& in, std::span<double> state) const override { core_->init(in, state); }
   SectionCoeffs step(const SectionInput& in, std::span<double> state) const override { return core_->step(in, state); }
+  void step_batch(const SectionBatch& in, std::span<double> state, const CoeffBatch& out) const override {
+    core_->step_batch(in, state, out);
+  }
+  void step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state, const double* d_alpha_ddot,
+                              const CoeffBatch& plus, const CoeffBatch& minus,
+                              std::span<double> scratch) const override {
+    core_->step_batch_perturbed_b(in, state, d_alpha_ddot, plus, minus, scratch);
+  }
 
   const SgcOptions& options() const { return opt_; }
   /// Constants in effect at one Mach number (the onset fields are filled).
