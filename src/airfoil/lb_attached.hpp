@@ -14,12 +14,15 @@
 // law, the leading-edge onset, the vortex lift and its centre of pressure, the chord force.
 // Everything here is inline: it runs in every step of every section, and the arithmetic is
 // written in one order so that both models give the same bits as before the factoring.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <stdexcept>
 
 #include "airfoil/lb_static.hpp"
+#include "airfoil/polar_lookup.hpp"
 #include "airfoil/section_model.hpp"
 #include "core/units.hpp"
 
@@ -334,6 +337,40 @@ inline void check_step_input(const SectionInput& in) {
         std::isfinite(in.dt) && in.U > 0.0 && in.U < 1e300 && in.chord > 0.0 && in.chord < 1e300 &&
         in.mach >= 0.0 && in.mach < 1.0 && in.dt >= 0.0))
     validate_input(in);
+}
+
+/// SectionModel::step_batch_perturbed_b for the L-B models. Where step() runs the L-B
+/// formulation without the static table (|alpha| <= handover_start, and with dt = 0 a state not
+/// handed over) the coefficients ignore alpha_ddot but for B, so `minus` is `plus` with its own
+/// B and costs no step. `step(input, state)` is the model's own (non-virtual) step; `ss` its
+/// state size. The results are those of the base-class loop (test LbFastPath).
+template <class Step>
+void perturbed_b_batch(const SectionBatch& in, std::span<const double> state, const double* d_alpha_ddot,
+                       const CoeffBatch& plus, const CoeffBatch& minus, std::span<double> scratch,
+                       std::size_t ss, double handover_start, Step&& step) {
+  if (scratch.size() < ss) throw std::logic_error("step_batch_perturbed_b: scratch smaller than the state");
+  const std::span<double> t = scratch.first(ss);
+  for (std::size_t i = 0; i < in.n; ++i) {
+    SectionInput ip = in.input(i);
+    const double add = ip.alpha_ddot;
+    const auto s0 = state.subspan(i * ss, ss);
+    const double a = wrap_angle_fast(ip.alpha);  // the wrapped angle as step() takes it
+    ip.alpha_ddot = add + d_alpha_ddot[i];
+    std::copy(s0.begin(), s0.end(), t.begin());
+    const SectionCoeffs cp = step(ip, t);
+    plus.set(i, cp);
+    ip.alpha_ddot = add - d_alpha_ddot[i];
+    const bool b_free =
+        std::abs(a) <= handover_start && (ip.dt != 0.0 || s0[kMode] == 0.0) && std::isfinite(ip.alpha_ddot);
+    if (b_free) {
+      SectionCoeffs cm = cp;
+      cm.B = ip.B();
+      minus.set(i, cm);
+    } else {
+      std::copy(s0.begin(), s0.end(), t.begin());
+      minus.set(i, step(ip, t));
+    }
+  }
 }
 
 /// Throws InputError("state", ...) when the caller's state has fewer than `need` doubles.

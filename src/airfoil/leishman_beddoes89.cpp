@@ -429,34 +429,10 @@ void LeishmanBeddoes89::step_batch(const SectionBatch& in, std::span<double> sta
 }
 
 void LeishmanBeddoes89::step_batch_perturbed_b(const SectionBatch& in, std::span<const double> state,
-                                               const double* d_alpha_ddot, const CoeffBatch& plus,
-                                               const CoeffBatch& minus, std::span<double> scratch) const {
-  const std::size_t ss = state_size();
-  if (scratch.size() < ss) throw std::logic_error("step_batch_perturbed_b: scratch smaller than the state");
-  const std::span<double> t = scratch.first(ss);
-  for (std::size_t i = 0; i < in.n; ++i) {
-    SectionInput ip = in.input(i);
-    const double add = ip.alpha_ddot;
-    const auto s0 = state.subspan(i * ss, ss);
-    // The coefficients ignore alpha_ddot (but for B) where step() runs the L-B formulation
-    // without the static table: |alpha| <= handover_start, and with dt = 0 a state not
-    // handed over (the wrapped angle as step() takes it).
-    const double a = (ip.alpha >= -kPi && ip.alpha < kPi) ? ip.alpha : wrap_angle(ip.alpha);
-    ip.alpha_ddot = add + d_alpha_ddot[i];
-    std::copy(s0.begin(), s0.end(), t.begin());
-    const SectionCoeffs cp = LeishmanBeddoes89::step(ip, t);
-    plus.set(i, cp);
-    ip.alpha_ddot = add - d_alpha_ddot[i];
-    const bool b_free = std::abs(a) <= ho0_ && (ip.dt != 0.0 || s0[kMode] == 0.0) && std::isfinite(ip.alpha_ddot);
-    if (b_free) {
-      SectionCoeffs cm = cp;
-      cm.B = ip.B();
-      minus.set(i, cm);
-    } else {
-      std::copy(s0.begin(), s0.end(), t.begin());
-      minus.set(i, LeishmanBeddoes89::step(ip, t));
-    }
-  }
+                                                   const double* d_alpha_ddot, const CoeffBatch& plus,
+                                                   const CoeffBatch& minus, std::span<double> scratch) const {
+  const auto own_step = [this](const SectionInput& ip, std::span<double> t) { return LeishmanBeddoes89::step(ip, t); };
+  lbattached::perturbed_b_batch(in, state, d_alpha_ddot, plus, minus, scratch, state_size(), ho0_, own_step);
 }
 
 }  // namespace stallflutter::airfoil
