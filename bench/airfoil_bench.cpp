@@ -3,6 +3,7 @@
 // the steady evaluation measured in the same run.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
@@ -152,80 +153,60 @@ struct StationBatch {
 };
 }  // namespace
 
-static void BM_UacStationsBatched(benchmark::State& st) {
+namespace {
+// The rotor's stations at the 24 azimuths of a revolution (15 deg apart, 20 stations each),
+// cycled through by the timed loop: `call(sm, x, minus)` is one timed call on azimuth x
+// (`minus`: a second output batch of the same azimuth). items/s = section evaluations per second.
+template <class Call>
+void station_ring(benchmark::State& st, std::int64_t evaluations_per_call, Call call) {
   const auto m = std::make_unique<UacModel>(builtin());
   const SectionModel& sm = *m;
-  std::vector<StationBatch> b;
-  for (int k = 0; k < 360; k += 15) b.emplace_back(20, k);
+  std::vector<StationBatch> b, minus;
+  for (int k = 0; k < 360; k += 15) {
+    b.emplace_back(20, k);
+    minus.emplace_back(20, k);
+  }
   std::size_t i = 0;
   for (auto _ : st) {
-    StationBatch& x = b[i];
-    sm.step_batch(x.in(), {}, x.out());
-    benchmark::DoNotOptimize(x.cn.data());
+    call(sm, b[i], minus[i]);
+    benchmark::DoNotOptimize(b[i].cn.data());
+    benchmark::DoNotOptimize(minus[i].cn.data());
     if (++i == b.size()) i = 0;
   }
-  st.SetItemsProcessed(st.iterations() * 20);
+  st.SetItemsProcessed(st.iterations() * evaluations_per_call);
+}
+}  // namespace
+
+static void BM_UacStationsBatched(benchmark::State& st) {
+  station_ring(st, 20, [](const SectionModel& sm, StationBatch& x, StationBatch&) {
+    sm.step_batch(x.in(), {}, x.out());
+  });
 }
 BENCHMARK(BM_UacStationsBatched);
 
 static void BM_UacStationsVirtualLoop(benchmark::State& st) {
-  const auto m = std::make_unique<UacModel>(builtin());
-  const SectionModel& sm = *m;
-  std::vector<StationBatch> b;
-  for (int k = 0; k < 360; k += 15) b.emplace_back(20, k);
-  std::size_t i = 0;
-  for (auto _ : st) {
-    StationBatch& x = b[i];
+  station_ring(st, 20, [](const SectionModel& sm, StationBatch& x, StationBatch&) {
     const CoeffBatch o = x.out();
     for (std::size_t s = 0; s < x.ins.size(); ++s) o.set(s, sm.step(x.ins[s], {}));
-    benchmark::DoNotOptimize(x.cn.data());
-    if (++i == b.size()) i = 0;
-  }
-  st.SetItemsProcessed(st.iterations() * 20);
+  });
 }
 BENCHMARK(BM_UacStationsVirtualLoop);
 
 // The B-perturbed pair the rotor asks for at the first evaluation of a step (the B-slopes):
 // one step_batch_perturbed_b call, against two step_batch calls (plus and minus) in the same run.
-// items/s = section evaluations per second (40 per call).
+// 40 evaluations per call.
 static void BM_UacStationsPerturbedPair(benchmark::State& st) {
-  const auto m = std::make_unique<UacModel>(builtin());
-  const SectionModel& sm = *m;
-  std::vector<StationBatch> b, minus;
-  for (int k = 0; k < 360; k += 15) {
-    b.emplace_back(20, k);
-    minus.emplace_back(20, k);
-  }
   const std::vector<double> d(20, 1000.0);  // rad/s^2: a B step of about 1e-3
-  std::size_t i = 0;
-  for (auto _ : st) {
-    StationBatch& x = b[i];
-    sm.step_batch_perturbed_b(x.in(), {}, d.data(), x.out(), minus[i].out(), {});
-    benchmark::DoNotOptimize(x.cn.data());
-    benchmark::DoNotOptimize(minus[i].cn.data());
-    if (++i == b.size()) i = 0;
-  }
-  st.SetItemsProcessed(st.iterations() * 40);
+  station_ring(st, 40, [&d](const SectionModel& sm, StationBatch& x, StationBatch& minus) {
+    sm.step_batch_perturbed_b(x.in(), {}, d.data(), x.out(), minus.out(), {});
+  });
 }
 BENCHMARK(BM_UacStationsPerturbedPair);
 
 static void BM_UacStationsTwoBatches(benchmark::State& st) {
-  const auto m = std::make_unique<UacModel>(builtin());
-  const SectionModel& sm = *m;
-  std::vector<StationBatch> b, minus;
-  for (int k = 0; k < 360; k += 15) {
-    b.emplace_back(20, k);
-    minus.emplace_back(20, k);
-  }
-  std::size_t i = 0;
-  for (auto _ : st) {
-    StationBatch& x = b[i];
+  station_ring(st, 40, [](const SectionModel& sm, StationBatch& x, StationBatch& minus) {
     sm.step_batch(x.in(), {}, x.out());
-    sm.step_batch(x.in(), {}, minus[i].out());
-    benchmark::DoNotOptimize(x.cn.data());
-    benchmark::DoNotOptimize(minus[i].cn.data());
-    if (++i == b.size()) i = 0;
-  }
-  st.SetItemsProcessed(st.iterations() * 40);
+    sm.step_batch(x.in(), {}, minus.out());
+  });
 }
 BENCHMARK(BM_UacStationsTwoBatches);
