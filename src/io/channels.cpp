@@ -3,7 +3,6 @@
 #include <fnmatch.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <functional>
 #include <iterator>
@@ -94,15 +93,6 @@ StationWeight station_weight(const RotorModel& m, double r) {
 
 std::string station_tag(double rR) { return fmt::format("{:.2f}R", rR); }
 
-// The bending-station moments of each kept record (Mtor, Mflat_fs, Medge_fs, Mtor_fs).
-struct BendMemo {
-  struct Entry {
-    bool done = false;
-    std::array<double, 4> v{};
-  };
-  std::vector<Entry> entries;  // by record index
-};
-
 }  // namespace
 
 struct ChannelRegistry::Group {
@@ -146,9 +136,6 @@ ChannelRegistry::ChannelRegistry(const RotorModel& m, const std::vector<std::str
   // Bending stations: precomputed quadratures (shared by the blades).
   std::vector<std::shared_ptr<rotor::SectionLoadPoint>> bend;
   for (double rR : out.bending_stations_R) bend.push_back(std::make_shared<rotor::SectionLoadPoint>(m, rR * m.radius));
-  // Per bending station, its four moments by kept record (OutputSample::record), shared by the blades.
-  std::vector<std::shared_ptr<BendMemo>> bend_memo;
-  for (std::size_t b = 0; b < bend.size(); ++b) bend_memo.push_back(std::make_shared<BendMemo>());
   std::vector<StationWeight> aw;
   for (double rR : out.airload_stations_R) aw.push_back(station_weight(m, rR * m.radius));
 
@@ -291,14 +278,16 @@ ChannelRegistry::ChannelRegistry(const RotorModel& m, const std::vector<std::str
            {"Mflat_fs_" + t, Quantity::Moment, "flatwise bending moment at " + t + " by force summation, principal axes"},
            {"Medge_fs_" + t, Quantity::Moment, "edgewise bending moment at " + t + " by force summation, principal axes"},
            {"Mtor_fs_" + t, Quantity::Moment, "torsion moment at " + t + " by force summation, about the deflected elastic axis"}},
-          k, BH, [p, k, memo = bend_memo[b]](const OutputSample& s, double* v) {
+          k, BH, [p, k, b](const OutputSample& s, double* v) {
             // Every blade passes through the same kept records: a record's moments are computed
-            // once, for the first blade that reaches it (the same function of the same state).
-            BendMemo::Entry* e = nullptr;
-            if (k < static_cast<int>(s.record.size()) && s.record[k] >= 0) {
+            // once, for the first blade that reaches it (RecordMemo).
+            RecordMemo::Entry* e = nullptr;
+            if (s.memo && k < static_cast<int>(s.record.size()) && s.record[k] >= 0) {
               const auto r = static_cast<std::size_t>(s.record[k]);
-              if (memo->entries.size() <= r) memo->entries.resize(r + 1);
-              e = &memo->entries[r];
+              auto& stations = s.memo->bend;
+              if (stations.size() <= b) stations.resize(b + 1);
+              if (stations[b].size() <= r) stations[b].resize(r + 1);
+              e = &stations[b][r];
               if (e->done) {
                 std::copy(e->v.begin(), e->v.end(), v);
                 return;
@@ -482,6 +471,8 @@ ChannelTable run_channel_table(const RotorModel& m, const rotor::RunSummary& run
   s.blades.resize(b);
   s.outputs.resize(b);
   s.record.resize(b);
+  RecordMemo memo;  // this table's shared per-record work
+  s.memo = &memo;
   std::vector<double> row;
   for (int i = 0; i < M; ++i) {
     s.psi = rec[i]->out.psi;

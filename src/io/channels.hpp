@@ -8,6 +8,7 @@
 // Naming: <quantity>[_<station>R]_<unit suffix>; blade k > 0 appends _b<k> (blade 0, the
 // reference blade, has none). With outputs.units: imperial the unit suffixes and values are
 // those of ft, lbf (Nm -> ftlbf, N -> lbf, m -> ft).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,18 @@ struct ChannelInfo {
   int decimals = -1;        ///< fixed decimals in the CSV files instead (>= 0), e.g. the Mach number
 };
 
+/// Values the blades share through a kept record: each bending station's four moments (Mtor,
+/// Mflat_fs, Medge_fs, Mtor_fs), computed for the first blade that reaches the record (every
+/// blade passes through the same kept records, and the moments are a function of the record's
+/// state alone).
+struct RecordMemo {
+  struct Entry {
+    bool done = false;          ///< v holds the record's moments
+    std::array<double, 4> v{};  ///< N m
+  };
+  std::vector<std::vector<Entry>> bend;  ///< [bending station][record]
+};
+
 /// All blades at one output step.
 struct OutputSample {
   double psi = 0;    ///< blade 0's azimuth, rad
@@ -43,6 +56,9 @@ struct OutputSample {
   /// Each blade's record among the kept records of a run (run_channel_table), so that work done
   /// for one record is shared by the blades that pass through it; empty (or -1): no sharing.
   std::vector<int> record;
+  /// Where that shared work is kept: owned by whoever evaluates one table of samples (one per
+  /// table, so that record indices never mix runs); null: no sharing.
+  RecordMemo* memo = nullptr;
 };
 
 class ChannelRegistry {
