@@ -9,6 +9,7 @@
 
 #include "blade/kernels.hpp"
 #include "core/error.hpp"
+#include "core/fast_math.hpp"
 #include "core/units.hpp"
 #include "inflow/momentum.hpp"
 #include "rotor/metrics.hpp"
@@ -50,20 +51,26 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using units::pi;
 
+/// sin and cos of psi and 2 psi, once per azimuth (the stations share them).
+struct AzimuthTrig {
+  double s1, c1, s2, c2;
+  explicit AzimuthTrig(double psi) : s1(std::sin(psi)), c1(std::cos(psi)), s2(std::sin(2 * psi)), c2(std::cos(2 * psi)) {}
+};
+
 /// Total inflow ratio lambda(r, psi) (positive down) and its time derivative: the variable
 /// inflow map when the Circulation Program has supplied one, else the uniform value; plus the
 /// prescribed harmonic increment.
-std::pair<double, double> inflow(const RotorModel& m, const RotorData& d, double r, double psi) {
+std::pair<double, double> inflow(const RotorModel& m, const RotorData& d, double r, double psi, const AzimuthTrig& tr) {
   const auto& h = m.config.inflow.harmonic_cos;
-  double lam = h[0] + h[1] * std::cos(psi) + h[2] * std::cos(2 * psi);
-  double lam_d = -m.omega * (h[1] * std::sin(psi) + 2 * h[2] * std::sin(2 * psi));
+  double lam = h[0] + h[1] * tr.c1 + h[2] * tr.c2;
+  double lam_d = -m.omega * (h[1] * tr.s1 + 2 * h[2] * tr.s2);
   if (d.inflow_map) {
     lam += d.inflow_map->at(r / m.radius, psi);
     lam_d += m.omega * d.inflow_map->dpsi(r / m.radius, psi);
   } else {
-    const double x = r / m.radius, sp = std::sin(psi), cp = std::cos(psi);
-    lam += d.lambda_total + x * (d.lambda_1s * sp + d.lambda_1c * cp);
-    lam_d += m.omega * x * (d.lambda_1s * cp - d.lambda_1c * sp);
+    const double x = r / m.radius;
+    lam += d.lambda_total + x * (d.lambda_1s * tr.s1 + d.lambda_1c * tr.c1);
+    lam_d += m.omega * x * (d.lambda_1s * tr.c1 - d.lambda_1c * tr.s1);
   }
   return {lam, lam_d};
 }
@@ -120,16 +127,15 @@ inline void proj(const MatrixXd& A, int c0, int nc, const std::vector<double>& g
   blade::project(A.data(), A.rows(), A.rows(), c0, nc, g.data(), F.data());
 }
 
-/// sin and cos of (base angle with sin sA, cos cA) + e, e small: angle addition with a short
-/// series for e (|e| <= 0.5 rad everywhere: error < 1e-8; larger e uses the library).
+/// sin and cos of (base angle with sin sA, cos cA) + e, e small: angle addition with the series
+/// for e (|e| <= 0.5 rad everywhere: truncation below 3e-17; larger e uses the library).
 void add_angle(std::size_t n, const double* sA, const double* cA, const double* e, double* s, double* c) {
   double emax = 0.0;
   for (std::size_t i = 0; i < n; ++i) emax = std::max(emax, std::abs(e[i]));
   if (emax <= 0.5) {
     for (std::size_t i = 0; i < n; ++i) {
-      const double e2 = e[i] * e[i];
-      const double sd = e[i] * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0 * (1.0 - e2 / 72.0))));
-      const double cd = 1.0 - e2 / 2.0 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0)));
+      double sd, cd;
+      fastmath::sin_cos_series(e[i], sd, cd);
       s[i] = sA[i] * cd + cA[i] * sd;
       c[i] = cA[i] * cd - sA[i] * sd;
     }
@@ -239,8 +245,11 @@ void prepare_azimuth(const RotorModel& m, RotorData& d, double psi) {
 
   // Stations: inflow, and the previous step's elastic-torsion acceleration (report B).
   blade::StationArrays& st = w.st;
+  const AzimuthTrig tr(psi);
+  w.sin_psi = tr.s1;
+  w.cos_psi = tr.c1;
   for (std::size_t s = 0; s < st.n; ++s) {
-    const auto [lam, lam_d] = inflow(m, d, m.st_r[s], psi);
+    const auto [lam, lam_d] = inflow(m, d, m.st_r[s], psi, tr);
     st.lam[s] = lam;
     st.lam_d[s] = lam_d;
   }
@@ -327,7 +336,7 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
   msum(m.st_phi, fam.t0, fam.nt, q, st.te);
   msum(m.st_phi, fam.t0, fam.nt, qd, st.ted);
   msum(m.st_phi, fam.t0, fam.nt, qdd, st.tedd);
-  const double W = m.omega, WR = W * m.radius, psi = w.psi, gf = m.gamma_flap;
+  const double W = m.omega, WR = W * m.radius, gf = m.gamma_flap;
   double qb = 0, qb_d = 0, qb_dd = 0;
   if (m.rigid_flap >= 0) {
     qb = q[m.rigid_flap];
@@ -351,16 +360,17 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
     // -V.e_t, radial V.e_r, through the disc -V_z) and the fuselage rates (yaw adds to Omega;
     // roll/pitch rates move the section normal to the disc by r (p sin psi - q cos psi));
     // lambda is then the induced part only.
-    const double psl = psi + zeta, sps = std::sin(psl), cps = std::cos(psl);
+    double sps, cps;  // sin and cos of psi + zeta, zeta the small lag slope
+    fastmath::add_angle(w.sin_psi, w.cos_psi, zeta, sps, cps);
     double uT, uP, uT_d, uP_d;
     if (d.hub) {
       const Eigen::Vector3d& V = d.hub->air_velocity;
       const Eigen::Vector3d& om = d.hub->omega;
       const double Vt = -V.x() * sps + V.y() * cps, Vr = V.x() * cps + V.y() * sps;
       uT = (W + om.z()) * r - Vt + v_d;
-      uP = lam * WR - V.z() + r * (om.x() * std::sin(psi) - om.y() * std::cos(psi)) + w_d + Vr * wps;
+      uP = lam * WR - V.z() + r * (om.x() * w.sin_psi - om.y() * w.cos_psi) + w_d + Vr * wps;
       uT_d = (W + zeta_d) * Vr + v_dd;
-      uP_d = lam_d * WR + w_dd + ((W + zeta_d) * Vt) * wps + Vr * wp_d + r * W * (om.x() * std::cos(psi) + om.y() * std::sin(psi));
+      uP_d = lam_d * WR + w_dd + ((W + zeta_d) * Vt) * wps + Vr * wp_d + r * W * (om.x() * w.cos_psi + om.y() * w.sin_psi);
     } else {
       uT = W * r + Vip * sps + v_d;
       uP = lam * WR + w_d + Vip * cps * wps;
@@ -372,9 +382,9 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
     // Pitch rate moves the chord points: u_P(x) = u_P - theta_dot x (x aft of the elastic axis).
     // Quasi-steady theory takes the circulatory angle at the 3/4-chord point of the flow: the
     // geometric 3/4 chord, or the geometric 1/4 chord in reversed flow (Appendix I).
-    const double alpha = airfoil::wrap_angle(th - std::atan2(uP - th_d * m.st_x4[s], uT));
+    const double alpha = airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x4[s], uT));
     const double alpha34 =
-        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle(th - std::atan2(uP - th_d * m.st_x34[s], uT));
+        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x34[s], uT));
     const double alpha_dot = th_d - phidot;
     const double mach = U / a_sound;
     const double chord = m.st_chord[s];
@@ -573,7 +583,8 @@ void rotor_outputs(const RotorModel& m, RotorData& d, const VectorXd& q, const V
     for (std::size_t s = 0; s < st.n; ++s) {
       const double dr = m.st_dr[s], fz = st.fz[s], fx = st.fx[s];
       aero_moment += st.m_ea[s] * dr;
-      const double cz = std::cos(st.zeta[s]), sz = std::sin(st.zeta[s]);
+      double sz, cz;
+      fastmath::sin_cos_small(st.zeta[s], sz, cz);
       const double f_r = fx * sz - fz * st.wp[s], f_t = -fx * cz;
       out.thrust += fz * dr;
       out.h_force += (f_r * cpsi - f_t * spsi) * dr;
@@ -601,7 +612,7 @@ void commit_stations(const RotorModel& m, RotorData& d) {
     x.theta = st.th[s];
     x.theta_e = st.te[s];
     x.lag_slope = st.zeta[s];
-    x.phi = std::atan2(st.uP[s], st.uT[s]);
+    x.phi = fastmath::atan2(st.uP[s], st.uT[s]);
     x.U = st.U[s];
     x.mach = st.mach[s];
     x.alpha = st.alpha[s];
@@ -754,13 +765,23 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
   std::fill(pt.u.begin(), pt.u.end(), 0.0);
   std::fill(pt.ud.begin(), pt.ud.end(), 0.0);
   std::fill(pt.udd.begin(), pt.udd.end(), 0.0);
+  // G_ab = G_ba (int phi_a' phi_b'), so each pair a < b is taken once with both orders' factors.
   auto fore = [&](const Eigen::MatrixXd& G, const std::vector<int>& idx) {
     const int n = static_cast<int>(idx.size());
     for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) {
+      for (int b = a; b < n; ++b) {
         const double* g = G.col(a * n + b).data();
         const int ia = idx[a], ib = idx[b];
-        const double ku = 0.5 * q[ia] * q[ib], kud = q[ia] * qd[ib], kudd = qd[ia] * qd[ib] + q[ia] * qdd[ib];
+        double ku, kud, kudd;
+        if (a == b) {
+          ku = 0.5 * q[ia] * q[ia];
+          kud = q[ia] * qd[ia];
+          kudd = qd[ia] * qd[ia] + q[ia] * qdd[ia];
+        } else {
+          ku = q[ia] * q[ib];
+          kud = q[ia] * qd[ib] + q[ib] * qd[ia];
+          kudd = 2.0 * qd[ia] * qd[ib] + q[ia] * qdd[ib] + q[ib] * qdd[ia];
+        }
         for (std::size_t p = 0; p < np; ++p) {
           pt.u[p] += g[p] * ku;
           pt.ud[p] += g[p] * kud;
@@ -825,7 +846,9 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
       ws_ += m.st_phi(ji, k) * q[k];
     }
     for (int k = fam.l0; k < fam.l0 + fam.nl; ++k) vs += m.st_phi(ji, k) * q[k];
-    const Eigen::Vector3d f(x.fx * std::sin(zeta) - x.fz * wps, -x.fx * std::cos(zeta), x.fz);
+    double sz, cz;
+    fastmath::sin_cos_small(zeta, sz, cz);
+    const Eigen::Vector3d f(x.fx * sz - x.fz * wps, -x.fx * cz, x.fz);
     const Eigen::Vector3d P(m.st_r[j] - e, vs, ws_);
     L.force += f * dr;
     L.moment += P.cross(f) * dr;

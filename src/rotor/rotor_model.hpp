@@ -272,6 +272,7 @@ struct RotorModel {
   Eigen::ArrayXd pt_dEI;              ///< EI_edge - EI_flap per point, N m^2
   /// Radial foreshortening integrals at the points: G_ik(r) = int_e^r phi_i' phi_k' over flap
   /// coordinates (row-major nf x nf per point), for the radial velocity in force summation.
+  /// Symmetric bit for bit (G_ik = G_ki: root_loads reads only i <= k).
   Eigen::MatrixXd pt_G;
   Eigen::MatrixXd pt_Gv;              ///< the same over lag coordinates (nl x nl per point)
   Eigen::MatrixXd st_phi, st_dphi;    ///< mode values and slopes at the aerodynamic stations
