@@ -171,7 +171,7 @@ void prepare_workspace(const RotorModel& m, RotorData& d) {
   StepWorkspace& w = d.ws;
   const std::size_t ns = m.stations.size(), np = m.points.size();
   if (w.n_dof == m.n_dof && w.st.n == ns && w.pt.n == np && w.state.size() == m.airfoil_state_size &&
-      w.scratch.size() == m.airfoil_state_max)
+      w.scratch.size() == m.airfoil_state_max && w.fore_ku.size() == static_cast<std::size_t>(m.pt_G.cols()))
     return;
   const int n = m.n_dof;
   w.n_dof = n;
@@ -179,6 +179,7 @@ void prepare_workspace(const RotorModel& m, RotorData& d) {
   w.pt.resize(np);
   w.state.assign(m.airfoil_state_size, 0.0);
   w.scratch.assign(m.airfoil_state_max, 0.0);
+  for (std::vector<double>* v : {&w.fore_ku, &w.fore_kud, &w.fore_kudd}) v->assign(m.pt_G.cols(), 0.0);
   for (VectorXd* v : {&w.qp, &w.qdp, &w.rhs_lin, &w.qdd, &w.q1, &w.qd1, &w.F, &w.rhs, &w.next, &w.F0, &w.Cw, &w.Sw,
                       &w.Jq, &w.G, &w.Fa, &w.tol_q})
     v->setZero(n);
@@ -379,12 +380,6 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
     }
     const double U2 = uT * uT + uP * uP, U = std::sqrt(U2);
     const double phidot = (uP_d * uT - uP * uT_d) / U2;
-    // Pitch rate moves the chord points: u_P(x) = u_P - theta_dot x (x aft of the elastic axis).
-    // Quasi-steady theory takes the circulatory angle at the 3/4-chord point of the flow: the
-    // geometric 3/4 chord, or the geometric 1/4 chord in reversed flow (Appendix I).
-    const double alpha = airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x4[s], uT));
-    const double alpha34 =
-        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x34[s], uT));
     const double alpha_dot = th_d - phidot;
     const double mach = U / a_sound;
     const double chord = m.st_chord[s];
@@ -426,8 +421,8 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
         break;
       }
     }
-    if (!std::isfinite(alpha) || !std::isfinite(alpha_dot) || !std::isfinite(alpha_ddot) || !std::isfinite(U))
-      throw NonPhysicalError("section angle of attack or its rates (NaN)", where(m, d, r), alpha);
+    if (!std::isfinite(alpha_dot) || !std::isfinite(alpha_ddot) || !std::isfinite(U))
+      throw NonPhysicalError("section angle of attack or its rates (NaN)", where(m, d, r), alpha_dot);
     if (mach >= 1.0) throw NonPhysicalError("section Mach number (>= 1)", where(m, d, r), mach);
     st.th[s] = th;
     st.th_d[s] = th_d;
@@ -437,12 +432,24 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
     st.U2[s] = U2;
     st.U[s] = U;
     st.phidot[s] = phidot;
-    st.alpha[s] = alpha;
-    st.alpha34[s] = alpha34;
     st.alpha_dot[s] = alpha_dot;
     st.alpha_ddot[s] = alpha_ddot;
     st.mach[s] = mach;
     st.hc2[s] = hc2;
+  }
+  // The angles of attack in a pass of their own: the stations' atan2 are independent, so the
+  // processor overlaps them (inside the loop above each waited on its own divisions).
+  for (std::size_t s = 0; s < st.n; ++s) {
+    const double th = st.th[s], th_d = st.th_d[s], uP = st.uP[s], uT = st.uT[s];
+    // Pitch rate moves the chord points: u_P(x) = u_P - theta_dot x (x aft of the elastic axis).
+    // Quasi-steady theory takes the circulatory angle at the 3/4-chord point of the flow: the
+    // geometric 3/4 chord, or the geometric 1/4 chord in reversed flow (Appendix I).
+    const double alpha = airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x4[s], uT));
+    const double alpha34 =
+        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x34[s], uT));
+    if (!std::isfinite(alpha)) throw NonPhysicalError("section angle of attack or its rates (NaN)", where(m, d, m.st_r[s]), alpha);
+    st.alpha[s] = alpha;
+    st.alpha34[s] = alpha34;
   }
 }
 
@@ -659,22 +666,29 @@ bool b_jacobian(const RotorModel& m, RotorData& d, const MatrixXd& M, double mar
   MatrixXd& Jmax = w.Jmax;
   Jmax.setZero(np, np);
   VectorXd& G = w.G;
+  VectorXd& Fa = w.Fa;
+  double* Jd = J.data();  // column-major n_dof x n_dof
+  const long nst = static_cast<long>(st.n);
+  const double* phi = m.st_phi.data();  // column-major stations x n_dof
+  const int n = m.n_dof;
   for (std::size_t s = 0; s < st.n; ++s) {
     if (st.scale[s] == 0.0) continue;
-    const Eigen::Index si = static_cast<Eigen::Index>(s);
-    for (int p = 0; p < np; ++p) G[p] = p < fam.nt ? m.st_phi(si, pitch(p)) : m.gamma_flap;
+    for (int p = 0; p < np; ++p) G[p] = p < fam.nt ? phi[pitch(p) * nst + s] : m.gamma_flap;
     const double cphi = st.uT[s] / st.U[s], sphi = st.uP[s] / st.U[s];
     const double k = m.st_dr[s] * st.qdyn[s] * st.scale[s];
     const double chord = m.st_chord[s];
     const double cg = chord * chord * (st.dcm[s] + (m.st_x_ea[s] - 0.25) * st.dcn[s]);
-    VectorXd& Fa = w.Fa;
+    const double dcl = st.dcl[s];
+    // The load shapes of this station's B-slopes: lift on flap and lag, moment on the pitch.
     Fa.setZero();
-    for (int i = fam.f0; i < fam.f0 + fam.nf; ++i) Fa[i] = m.st_phi(si, i) * cphi * st.dcl[s];
-    for (int j = fam.l0; j < fam.l0 + fam.nl; ++j) Fa[j] = -m.st_phi(si, j) * sphi * st.dcl[s];
+    for (int i = fam.f0; i < fam.f0 + fam.nf; ++i) Fa[i] = phi[i * nst + s] * cphi * dcl;
+    for (int j = fam.l0; j < fam.l0 + fam.nl; ++j) Fa[j] = -phi[j * nst + s] * sphi * dcl;
     for (int p = 0; p < np; ++p) Fa[pitch(p)] += G[p] * cg;
+    for (int i = 0; i < n; ++i) Fa[i] *= k;  // k Fa, as each entry of J takes it
     for (int p = 0; p < np; ++p) {
-      const int b = pitch(p);
-      for (int i = 0; i < m.n_dof; ++i) J(i, b) += G[p] * (k * Fa[i]);
+      double* Jb = Jd + static_cast<long>(pitch(p)) * n;
+      const double gp = G[p];
+      for (int i = 0; i < n; ++i) Jb[i] += gp * Fa[i];
     }
     const double mm = k * chord * st.dm_max[s];
     for (int p = 0; p < np; ++p)
@@ -762,35 +776,31 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
   // Radial position X = r - u with the foreshortening u = 1/2 int (w'^2 + v'^2) dr, its rate and
   // acceleration: consistent kinematics, so that over a periodic revolution the fixed-frame
   // inertial loads average to zero exactly (their mean is that of a second time derivative).
-  std::fill(pt.u.begin(), pt.u.end(), 0.0);
-  std::fill(pt.ud.begin(), pt.ud.end(), 0.0);
-  std::fill(pt.udd.begin(), pt.udd.end(), 0.0);
-  // G_ab = G_ba (int phi_a' phi_b'), so each pair a < b is taken once with both orders' factors.
-  auto fore = [&](const Eigen::MatrixXd& G, const std::vector<int>& idx) {
-    const int n = static_cast<int>(idx.size());
-    for (int a = 0; a < n; ++a)
-      for (int b = a; b < n; ++b) {
-        const double* g = G.col(a * n + b).data();
+  // u = 1/2 sum_ab G_ab q_a q_b over the flap and the lag coordinates, G symmetric: each pair
+  // a < b once with both orders' factors, then one modal sum over the pairs (model.pt_G).
+  std::size_t c = 0;
+  auto pair_factors = [&](const std::vector<int>& idx) {
+    const std::size_t n = idx.size();
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a; b < n; ++b, ++c) {
         const int ia = idx[a], ib = idx[b];
-        double ku, kud, kudd;
         if (a == b) {
-          ku = 0.5 * q[ia] * q[ia];
-          kud = q[ia] * qd[ia];
-          kudd = qd[ia] * qd[ia] + q[ia] * qdd[ia];
+          ws.fore_ku[c] = 0.5 * q[ia] * q[ia];
+          ws.fore_kud[c] = q[ia] * qd[ia];
+          ws.fore_kudd[c] = qd[ia] * qd[ia] + q[ia] * qdd[ia];
         } else {
-          ku = q[ia] * q[ib];
-          kud = q[ia] * qd[ib] + q[ib] * qd[ia];
-          kudd = 2.0 * qd[ia] * qd[ib] + q[ia] * qdd[ib] + q[ib] * qdd[ia];
-        }
-        for (std::size_t p = 0; p < np; ++p) {
-          pt.u[p] += g[p] * ku;
-          pt.ud[p] += g[p] * kud;
-          pt.udd[p] += g[p] * kudd;
+          ws.fore_ku[c] = q[ia] * q[ib];
+          ws.fore_kud[c] = q[ia] * qd[ib] + q[ib] * qd[ia];
+          ws.fore_kudd[c] = 2.0 * qd[ia] * qd[ib] + q[ia] * qdd[ib] + q[ib] * qdd[ia];
         }
       }
   };
-  fore(m.pt_G, m.flap);
-  fore(m.pt_Gv, m.lag);
+  pair_factors(m.flap);
+  pair_factors(m.lag);
+  const int pairs = static_cast<int>(c);
+  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_ku.data(), pt.u.data());
+  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_kud.data(), pt.ud.data());
+  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_kudd.data(), pt.udd.data());
   double hz = 0, hc = 0, hs = 0, ha = 0, ht = 0;  // hub terms of the manoeuvres
   if (d.hub) {
     const HubState& hb = *d.hub;

@@ -261,11 +261,12 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
   // a fine grid, interpolated at the quadrature points.
   const int nf = static_cast<int>(m.flap.size());
   m.coriolis.assign(m.lag.size(), Eigen::MatrixXd::Zero(nf, nf));
-  m.pt_G.setZero(static_cast<int>(m.points.size()), nf * nf);
   // The same integrals over the lag coordinates (the lag's share of the foreshortening, for the
-  // radial kinematics of force summation only).
+  // radial kinematics of force summation only). pt_G holds both, one column per pair a <= b
+  // (flap pairs first), as force summation sums them.
   const int nlg = static_cast<int>(m.lag.size());
-  m.pt_Gv.setZero(static_cast<int>(m.points.size()), nlg * nlg);
+  const int pairs_f = nf * (nf + 1) / 2, pairs_l = nlg * (nlg + 1) / 2;
+  m.pt_G.setZero(static_cast<int>(m.points.size()), pairs_f + pairs_l);
   if (nlg > 0) {
     const int ng = 600;
     std::vector<Eigen::MatrixXd> G(ng + 1, Eigen::MatrixXd::Zero(nlg, nlg));
@@ -285,8 +286,9 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
       const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
       const double t = std::clamp(x - g, 0.0, 1.0);
       const Eigen::MatrixXd Gp = (1 - t) * G[g] + t * G[g + 1];
+      int c = pairs_f;
       for (int a = 0; a < nlg; ++a)
-        for (int b = 0; b < nlg; ++b) m.pt_Gv(static_cast<int>(pi), a * nlg + b) = Gp(a, b);
+        for (int b = a; b < nlg; ++b) m.pt_G(static_cast<int>(pi), c++) = Gp(a, b);
     }
   }
   if (nf > 0) {
@@ -308,8 +310,9 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
       const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
       const double t = std::clamp(x - g, 0.0, 1.0);
       const Eigen::MatrixXd Gp = (1 - t) * G[g] + t * G[g + 1];
+      int c = 0;
       for (int a = 0; a < nf; ++a)
-        for (int b = 0; b < nf; ++b) m.pt_G(static_cast<int>(pi), a * nf + b) = Gp(a, b);
+        for (int b = a; b < nf; ++b) m.pt_G(static_cast<int>(pi), c++) = Gp(a, b);
       for (std::size_t j = 0; j < m.lag.size(); ++j)
         m.coriolis[j] += (p.w * 2.0 * p.m * m.omega * p.phi[m.lag[j]]) * Gp;
     }

@@ -270,11 +270,10 @@ struct RotorModel {
   Eigen::ArrayXd pt_mass;            ///< mass per length (or mass) per point
   Eigen::MatrixXd pt_ddphi;           ///< mode curvatures at the structural points, 1/m^2 per unit q
   Eigen::ArrayXd pt_dEI;              ///< EI_edge - EI_flap per point, N m^2
-  /// Radial foreshortening integrals at the points: G_ik(r) = int_e^r phi_i' phi_k' over flap
-  /// coordinates (row-major nf x nf per point), for the radial velocity in force summation.
-  /// Symmetric bit for bit (G_ik = G_ki: root_loads reads only i <= k).
+  /// Radial foreshortening integrals at the points, G_ik(r) = int_e^r phi_i' phi_k', for the
+  /// radial kinematics of force summation: one column per pair i <= k (G is symmetric), the
+  /// flap pairs (0,0), (0,1), ..., (1,1), ... over the flap coordinates, then the lag pairs.
   Eigen::MatrixXd pt_G;
-  Eigen::MatrixXd pt_Gv;              ///< the same over lag coordinates (nl x nl per point)
   Eigen::MatrixXd st_phi, st_dphi;    ///< mode values and slopes at the aerodynamic stations
   // Station tables of the batched loop (one entry per station).
   Eigen::ArrayXd st_r, st_dr, st_chord, st_twist, st_x_ea;  ///< radius m, strip width m, chord m, twist rad, EA/chord
