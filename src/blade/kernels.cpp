@@ -28,6 +28,58 @@ void modal_sum(const double* A, long ld, long rows, int c0, int nc, const double
   }
 }
 
+SF_MULTIVERSION
+void modal_sum2(const double* A, long ld, long rows, int c0, int nc, const double* x1, const double* x2, double* o1,
+                double* o2) {
+  if (nc == 0) {
+    for (long r = 0; r < rows; ++r) o1[r] = o2[r] = 0.0;
+    return;
+  }
+  {
+    const double* a = A + c0 * ld;
+    const double y1 = x1[c0], y2 = x2[c0];
+    for (long r = 0; r < rows; ++r) {
+      o1[r] = a[r] * y1;
+      o2[r] = a[r] * y2;
+    }
+  }
+  for (int k = 1; k < nc; ++k) {
+    const double* a = A + (c0 + k) * ld;
+    const double y1 = x1[c0 + k], y2 = x2[c0 + k];
+    for (long r = 0; r < rows; ++r) {
+      o1[r] += a[r] * y1;
+      o2[r] += a[r] * y2;
+    }
+  }
+}
+
+SF_MULTIVERSION
+void modal_sum3(const double* A, long ld, long rows, int c0, int nc, const double* x1, const double* x2,
+                const double* x3, double* o1, double* o2, double* o3) {
+  if (nc == 0) {
+    for (long r = 0; r < rows; ++r) o1[r] = o2[r] = o3[r] = 0.0;
+    return;
+  }
+  {
+    const double* a = A + c0 * ld;
+    const double y1 = x1[c0], y2 = x2[c0], y3 = x3[c0];
+    for (long r = 0; r < rows; ++r) {
+      o1[r] = a[r] * y1;
+      o2[r] = a[r] * y2;
+      o3[r] = a[r] * y3;
+    }
+  }
+  for (int k = 1; k < nc; ++k) {
+    const double* a = A + (c0 + k) * ld;
+    const double y1 = x1[c0 + k], y2 = x2[c0 + k], y3 = x3[c0 + k];
+    for (long r = 0; r < rows; ++r) {
+      o1[r] += a[r] * y1;
+      o2[r] += a[r] * y2;
+      o3[r] += a[r] * y3;
+    }
+  }
+}
+
 namespace {
 inline double dot4(const double* a, const double* g, long rows) {
   double s[4] = {0.0, 0.0, 0.0, 0.0};

@@ -19,6 +19,14 @@ namespace stallflutter::blade {
 /// ld). out = 0 when nc = 0.
 void modal_sum(const double* A, long ld, long rows, int c0, int nc, const double* x, double* out);
 
+/// The modal sums of two or three coordinate vectors over the same columns (one pass over A):
+/// o1 = A x1, o2 = A x2 (, o3 = A x3) as modal_sum gives each, bit for bit. The outputs are
+/// distinct and do not alias the inputs.
+void modal_sum2(const double* A, long ld, long rows, int c0, int nc, const double* x1, const double* x2, double* o1,
+                double* o2);
+void modal_sum3(const double* A, long ld, long rows, int c0, int nc, const double* x1, const double* x2,
+                const double* x3, double* o1, double* o2, double* o3);
+
 /// F[c0 + k] += sum_{r < rows} A[(c0 + k) ld + r] g[r], k < nc: the projection of a load
 /// distribution g (already times its quadrature weight) onto the coordinates c0 .. c0 + nc - 1.
 void project(const double* A, long ld, long rows, int c0, int nc, const double* g, double* F);

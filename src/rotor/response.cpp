@@ -9,6 +9,7 @@
 
 #include "blade/kernels.hpp"
 #include "core/error.hpp"
+#include "airfoil/polar_lookup.hpp"
 #include "core/fast_math.hpp"
 #include "core/units.hpp"
 #include "inflow/momentum.hpp"
@@ -121,6 +122,16 @@ struct Families {
 /// out = the modal sum of one family of a table at the points or stations (blade/kernels.hpp).
 inline void msum(const MatrixXd& A, int c0, int nc, const VectorXd& x, std::vector<double>& out) {
   blade::modal_sum(A.data(), A.rows(), A.rows(), c0, nc, x.data(), out.data());
+}
+/// The modal sums of two or three vectors (q, qd, qdd) over one family, in one pass.
+inline void msum2(const MatrixXd& A, int c0, int nc, const VectorXd& x1, const VectorXd& x2, std::vector<double>& o1,
+                  std::vector<double>& o2) {
+  blade::modal_sum2(A.data(), A.rows(), A.rows(), c0, nc, x1.data(), x2.data(), o1.data(), o2.data());
+}
+inline void msum3(const MatrixXd& A, int c0, int nc, const VectorXd& x1, const VectorXd& x2, const VectorXd& x3,
+                  std::vector<double>& o1, std::vector<double>& o2, std::vector<double>& o3) {
+  blade::modal_sum3(A.data(), A.rows(), A.rows(), c0, nc, x1.data(), x2.data(), x3.data(), o1.data(), o2.data(),
+                    o3.data());
 }
 /// F += the projection of g onto one family of a table's shapes.
 inline void proj(const MatrixXd& A, int c0, int nc, const std::vector<double>& g, VectorXd& F) {
@@ -326,17 +337,12 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
   StepWorkspace& w = d.ws;
   blade::StationArrays& st = w.st;
   const Families fam(m);
-  msum(m.st_phi, fam.f0, fam.nf, qd, st.wd);
-  msum(m.st_phi, fam.f0, fam.nf, qdd, st.wdd);
-  msum(m.st_dphi, fam.f0, fam.nf, q, st.wp);
-  msum(m.st_dphi, fam.f0, fam.nf, qd, st.wpd);
-  msum(m.st_phi, fam.l0, fam.nl, qd, st.vd);
-  msum(m.st_phi, fam.l0, fam.nl, qdd, st.vdd);
-  msum(m.st_dphi, fam.l0, fam.nl, q, st.zeta);  // lag angle: the free stream is resolved through the deflected blade
-  msum(m.st_dphi, fam.l0, fam.nl, qd, st.zeta_d);
-  msum(m.st_phi, fam.t0, fam.nt, q, st.te);
-  msum(m.st_phi, fam.t0, fam.nt, qd, st.ted);
-  msum(m.st_phi, fam.t0, fam.nt, qdd, st.tedd);
+  msum2(m.st_phi, fam.f0, fam.nf, qd, qdd, st.wd, st.wdd);
+  msum2(m.st_dphi, fam.f0, fam.nf, q, qd, st.wp, st.wpd);
+  msum2(m.st_phi, fam.l0, fam.nl, qd, qdd, st.vd, st.vdd);
+  // lag angle: the free stream is resolved through the deflected blade
+  msum2(m.st_dphi, fam.l0, fam.nl, q, qd, st.zeta, st.zeta_d);
+  msum3(m.st_phi, fam.t0, fam.nt, q, qd, qdd, st.te, st.ted, st.tedd);
   const double W = m.omega, WR = W * m.radius, gf = m.gamma_flap;
   double qb = 0, qb_d = 0, qb_dd = 0;
   if (m.rigid_flap >= 0) {
@@ -444,9 +450,9 @@ void station_kinematics(const RotorModel& m, RotorData& d, const VectorXd& q, co
     // Pitch rate moves the chord points: u_P(x) = u_P - theta_dot x (x aft of the elastic axis).
     // Quasi-steady theory takes the circulatory angle at the 3/4-chord point of the flow: the
     // geometric 3/4 chord, or the geometric 1/4 chord in reversed flow (Appendix I).
-    const double alpha = airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x4[s], uT));
+    const double alpha = airfoil::wrap_angle_fast(th - fastmath::atan2(uP - th_d * m.st_x4[s], uT));
     const double alpha34 =
-        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle(th - fastmath::atan2(uP - th_d * m.st_x34[s], uT));
+        std::abs(alpha) > 0.5 * pi ? alpha : airfoil::wrap_angle_fast(th - fastmath::atan2(uP - th_d * m.st_x34[s], uT));
     if (!std::isfinite(alpha)) throw NonPhysicalError("section angle of attack or its rates (NaN)", where(m, d, m.st_r[s]), alpha);
     st.alpha[s] = alpha;
     st.alpha34[s] = alpha34;
@@ -761,15 +767,9 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
   const double W = m.omega, W2 = W * W, e = m.hinge, gf = m.gamma_flap;
   const double qb = m.rigid_flap >= 0 ? q[m.rigid_flap] : 0, qbd = m.rigid_flap >= 0 ? qd[m.rigid_flap] : 0;
   const double qbdd = m.rigid_flap >= 0 ? qdd[m.rigid_flap] : 0;
-  msum(m.pt_phi, fam.t0, fam.nt, q, pt.th_e);
-  msum(m.pt_phi, fam.t0, fam.nt, qd, pt.thd);
-  msum(m.pt_phi, fam.t0, fam.nt, qdd, pt.thdd);
-  msum(m.pt_phi, fam.f0, fam.nf, q, pt.w);
-  msum(m.pt_phi, fam.f0, fam.nf, qd, pt.wd);
-  msum(m.pt_phi, fam.f0, fam.nf, qdd, pt.wdd);
-  msum(m.pt_phi, fam.l0, fam.nl, q, pt.v);
-  msum(m.pt_phi, fam.l0, fam.nl, qd, pt.vd);
-  msum(m.pt_phi, fam.l0, fam.nl, qdd, pt.vdd);
+  msum3(m.pt_phi, fam.t0, fam.nt, q, qd, qdd, pt.th_e, pt.thd, pt.thdd);
+  msum3(m.pt_phi, fam.f0, fam.nf, q, qd, qdd, pt.w, pt.wd, pt.wdd);
+  msum3(m.pt_phi, fam.l0, fam.nl, q, qd, qdd, pt.v, pt.vd, pt.vdd);
   const std::size_t np = pt.n;
   for (std::size_t p = 0; p < np; ++p) pt.pel[p] = pt.th_e[p] + gf * qb;
   add_angle(np, pt.s0.data(), pt.c0.data(), pt.pel.data(), pt.sn.data(), pt.cs.data());
@@ -798,9 +798,8 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
   pair_factors(m.flap);
   pair_factors(m.lag);
   const int pairs = static_cast<int>(c);
-  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_ku.data(), pt.u.data());
-  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_kud.data(), pt.ud.data());
-  blade::modal_sum(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_kudd.data(), pt.udd.data());
+  blade::modal_sum3(m.pt_G.data(), m.pt_G.rows(), m.pt_G.rows(), 0, pairs, ws.fore_ku.data(), ws.fore_kud.data(),
+                    ws.fore_kudd.data(), pt.u.data(), pt.ud.data(), pt.udd.data());
   double hz = 0, hc = 0, hs = 0, ha = 0, ht = 0;  // hub terms of the manoeuvres
   if (d.hub) {
     const HubState& hb = *d.hub;
