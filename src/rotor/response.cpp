@@ -191,6 +191,8 @@ void prepare_workspace(const RotorModel& m, RotorData& d) {
   w.state.assign(m.airfoil_state_size, 0.0);
   w.scratch.assign(m.airfoil_state_max, 0.0);
   for (std::vector<double>* v : {&w.fore_ku, &w.fore_kud, &w.fore_kudd}) v->assign(m.pt_G.cols(), 0.0);
+  w.bj_g.assign(ns * static_cast<std::size_t>(m.torsion.size() + 1), 0.0);
+  w.bj_kfa.assign(ns * static_cast<std::size_t>(n), 0.0);
   for (VectorXd* v : {&w.qp, &w.qdp, &w.rhs_lin, &w.qdd, &w.q1, &w.qd1, &w.F, &w.rhs, &w.next, &w.F0, &w.Cw, &w.Sw,
                       &w.Jq, &w.G, &w.Fa, &w.tol_q})
     v->setZero(n);
@@ -671,14 +673,19 @@ bool b_jacobian(const RotorModel& m, RotorData& d, const MatrixXd& M, double mar
   auto pitch = [&](int p) { return p < fam.nt ? fam.t0 + p : m.rigid_flap; };
   MatrixXd& Jmax = w.Jmax;
   Jmax.setZero(np, np);
-  VectorXd& G = w.G;
-  VectorXd& Fa = w.Fa;
-  double* Jd = J.data();  // column-major n_dof x n_dof
+  // Per active station: its pitch shapes G (np) and its load shapes times k (n_dof), in the
+  // workspace; then each entry of J sums the stations in order (the same sums as station by
+  // station accumulation), four rows at a time in registers.
   const long nst = static_cast<long>(st.n);
   const double* phi = m.st_phi.data();  // column-major stations x n_dof
   const int n = m.n_dof;
+  double* gs = w.bj_g.data();    // active stations x np
+  double* kfa = w.bj_kfa.data();  // active stations x n
+  int na = 0;
   for (std::size_t s = 0; s < st.n; ++s) {
     if (st.scale[s] == 0.0) continue;
+    double* G = gs + na * np;
+    double* Fa = kfa + na * n;
     for (int p = 0; p < np; ++p) G[p] = p < fam.nt ? phi[pitch(p) * nst + s] : m.gamma_flap;
     const double cphi = st.uT[s] / st.U[s], sphi = st.uP[s] / st.U[s];
     const double k = m.st_dr[s] * st.qdyn[s] * st.scale[s];
@@ -686,19 +693,34 @@ bool b_jacobian(const RotorModel& m, RotorData& d, const MatrixXd& M, double mar
     const double cg = chord * chord * (st.dcm[s] + (m.st_x_ea[s] - 0.25) * st.dcn[s]);
     const double dcl = st.dcl[s];
     // The load shapes of this station's B-slopes: lift on flap and lag, moment on the pitch.
-    Fa.setZero();
+    for (int i = 0; i < n; ++i) Fa[i] = 0.0;
     for (int i = fam.f0; i < fam.f0 + fam.nf; ++i) Fa[i] = phi[i * nst + s] * cphi * dcl;
     for (int j = fam.l0; j < fam.l0 + fam.nl; ++j) Fa[j] = -phi[j * nst + s] * sphi * dcl;
     for (int p = 0; p < np; ++p) Fa[pitch(p)] += G[p] * cg;
     for (int i = 0; i < n; ++i) Fa[i] *= k;  // k Fa, as each entry of J takes it
-    for (int p = 0; p < np; ++p) {
-      double* Jb = Jd + static_cast<long>(pitch(p)) * n;
-      const double gp = G[p];
-      for (int i = 0; i < n; ++i) Jb[i] += gp * Fa[i];
-    }
     const double mm = k * chord * st.dm_max[s];
     for (int p = 0; p < np; ++p)
       for (int r = 0; r < np; ++r) Jmax(p, r) += mm * G[p] * G[r];
+    ++na;
+  }
+  double* Jd = J.data();  // column-major n_dof x n_dof
+  for (int p = 0; p < np; ++p) {
+    double* Jb = Jd + static_cast<long>(pitch(p)) * n;
+    int i0 = 0;
+    for (; i0 + 4 <= n; i0 += 4) {
+      double acc[4] = {0.0, 0.0, 0.0, 0.0};
+      for (int a = 0; a < na; ++a) {
+        const double g = gs[a * np + p];
+        const double* f = kfa + a * n + i0;
+        for (int l = 0; l < 4; ++l) acc[l] += g * f[l];
+      }
+      for (int l = 0; l < 4; ++l) Jb[i0 + l] = acc[l];
+    }
+    for (; i0 < n; ++i0) {
+      double acc = 0.0;
+      for (int a = 0; a < na; ++a) acc += gs[a * np + p] * kfa[a * n + i0];
+      Jb[i0] = acc;
+    }
   }
   MatrixXd& Mp = w.Mp;
   Mp.resize(np, np);

@@ -141,6 +141,7 @@ struct StepWorkspace {
   Eigen::VectorXd tol_q;               ///< per-mode test: the bound on each |delta q_i| of this step, m or rad
   Eigen::VectorXd Jq, G, Fa;           ///< J qdd; pitch shapes and load shapes of one station (B-Jacobian)
   Eigen::MatrixXd Jmax, Mp;            ///< inertia rule: the larger-slope Jacobian and the pitch block
+  std::vector<double> bj_g, bj_kfa;    ///< B-Jacobian: pitch shapes (stations x pitch coordinates) and k times the load shapes (stations x n_dof) of the stations with B-slopes
   std::vector<double> fore_ku, fore_kud, fore_kudd;  ///< force summation: the factors of each pair of model.pt_G for u, u_dot, u_ddot, m^2 (per m of G) and rates
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_newton, lu_live;
   Eigen::LLT<Eigen::MatrixXd> llt;     ///< inertia rule's test
