@@ -24,7 +24,7 @@ double InflowMap::at(double rr, double ps) const {
   bracket_r(r_R, rr, i, t);
   const std::size_t i1 = r_R.size() > 1 ? i + 1 : i;
   const double two_pi = 2 * units::pi;
-  double p = std::fmod(ps, two_pi);
+  double p = ps >= 0.0 && ps < two_pi ? ps : std::fmod(ps, two_pi);  // fmod is the identity in range
   if (p < 0) p += two_pi;
   const double dpsi_step = two_pi / np;
   double x = (p - psi.front()) / dpsi_step;
