@@ -26,8 +26,17 @@ bool UacOptions::IsValid(std::string* why) const {
 }
 
 namespace {
+// Two doubles in one register (GCC/Clang vector extension: SSE2 on x86-64, NEON on ARM, plain
+// code elsewhere). Each lane's +, -, *, / is the IEEE operation on that lane, so pairing two
+// independent divisions in one divpd gives both quotients bit for bit: the divider, not the
+// arithmetic, is what an evaluation waited on.
+typedef double v2d __attribute__((vector_size(16)));
+
 // sin and cos; |a| <= 0.8 rad (the unsteady region ends at 40 deg by default) by Taylor series
-// to a^13 / a^12 (error < 1e-11), else the library.
+// to a^13 / a^12 (error < 1e-11), else the library. The two nested series run side by side in
+// the lanes of v2d (sin: lane 0, cos: lane 1): the same divisions, products and differences as
+// s = a (1 - x2/6 (1 - x2/20 (... (1 - x2/156)))), c = 1 - x2/2 (1 - x2/12 (... (1 - x2/132))),
+// evaluated inside out (x2/2 in a lane is the product by 0.5, exact either way).
 inline void sin_cos(double a, double& s, double& c) {
   if (std::abs(a) > 0.8) {
     s = std::sin(a);
@@ -35,8 +44,16 @@ inline void sin_cos(double a, double& s, double& c) {
     return;
   }
   const double x2 = a * a;
-  s = a * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72 * (1 - x2 / 110 * (1 - x2 / 156))))));
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90 * (1 - x2 / 132)))));
+  const v2d x{x2, x2};
+  const v2d one{1.0, 1.0};
+  v2d t = one - x / v2d{156.0, 132.0};
+  t = one - x / v2d{110.0, 90.0} * t;
+  t = one - x / v2d{72.0, 56.0} * t;
+  t = one - x / v2d{42.0, 30.0} * t;
+  t = one - x / v2d{20.0, 12.0} * t;
+  t = one - x / v2d{6.0, 2.0} * t;
+  s = a * t[0];
+  c = t[1];
 }
 
 // The report's procedure with Table IV already interpolated at M (m) and at M = 0 (m0).
@@ -70,7 +87,9 @@ UacModel::UacModel(std::shared_ptr<const C81Table> steady, UacOptions options, s
       data_(own_ ? own_.get() : &uac_data()),
       opt_(options),
       scaling_m0_(interpolate(data_->scaling, 0.0, options.alpha_sm)),
-      mach_bracket_(data_->scaling.mach_bracket) {
+      mach_bracket_(data_->scaling.mach_bracket),
+      cn_cells_(data_->cn),
+      cm_cells_(data_->cm) {
   std::string why;
   if (!opt_.IsValid(&why)) throw InputError("aero.uac", why, "valid UAC options");
   const MachScalingTable& t = data_->scaling;
@@ -138,13 +157,13 @@ inline void UacModel::evaluate_n(const SectionInput& in, const double* alpha_ddo
     const double Bs = s * c[k].B;
     if (un_n) {
       // Unsteady normal force at the quarter-chord angle; steady drag; C_l by trigonometry.
-      c[k].cn = s * (data_->cn.lookup_positive(a0n, at_A, data_->cn.bracket_B(Bs)) * pg * cn_ratio);
+      c[k].cn = s * (cn_cells_.lookup_positive(a0n, at_A, cn_cells_.bracket_B(Bs)) * pg * cn_ratio);
       c[k].cd = cd;
       c[k].cl = (c[k].cn - cd * sa) / ca;
       c[k].region_cn = Region::Unsteady;
     }
     if (un_m) {
-      c[k].cm = s * (data_->cm.lookup_positive(a0m, at_A, data_->cm.bracket_B(Bs)) * pg);  // no quasi-steady damping term with unsteady data (Appendix I)
+      c[k].cm = s * (cm_cells_.lookup_positive(a0m, at_A, cm_cells_.bracket_B(Bs)) * pg);  // no quasi-steady damping term with unsteady data (Appendix I)
       c[k].region_cm = Region::Unsteady;
     }
   }
@@ -157,8 +176,139 @@ SectionCoeffs UacModel::step(const SectionInput& in, std::span<double>) const {
   return c;
 }
 
+// The v4d values below never cross a function boundary of this file's interface (the helpers
+// are inline): GCC's note that an AVX vector argument changes the ABI does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+namespace {
+// Four doubles (two SSE2 registers, one AVX register). As with v2d, every lane does the IEEE
+// operation of the scalar code, so each lane's result is the scalar evaluation's bit for bit.
+typedef double v4d __attribute__((vector_size(32)));
+inline v4d load4(const double* p) {
+  v4d v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline v4d splat(double x) { return v4d{x, x, x, x}; }
+}  // namespace
+
+// AVX2 (without FMA: the same roundings as the baseline) and the x86-64 baseline, chosen at run
+// time (GCC function multi-versioning); elsewhere one plain build. The four lanes are one AVX
+// register where the CPU has it, two SSE2 registers otherwise: the same results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
+#define SF_UAC_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define SF_UAC_MULTIVERSION
+#endif
+
+SF_UAC_MULTIVERSION
+void UacModel::evaluate_lanes4(const SectionBatch& in, std::size_t i0, const double (*add)[4], int nb,
+                               const CoeffBatch* out) const {
+  const v4d a = load4(in.alpha + i0);
+  const v4d M = load4(in.mach + i0);
+  const v4d a_deg = a / units::deg;  // units::to_deg
+  const v4d aa_deg = a_deg < 0.0 ? -a_deg : a_deg;
+  // Table IV at each lane's M, and the lanes unsteady for both coefficients (evaluate_n's tests).
+  double sn[4], cs[4], sm[4];
+  int full = 0;
+  for (int l = 0; l < 4; ++l) {
+    const MachScaling ms = scaling_at(M[l]);
+    sn[l] = ms.alpha_sn_deg;
+    cs[l] = ms.cn_stall;
+    sm[l] = ms.alpha_sm_deg;
+    const double x = aa_deg[l], Ml = M[l];
+    auto unsteady_here = [&](double stall_deg) {
+      if (x > opt_.alpha_max_unsteady_deg) return false;
+      return x < stall_deg ? Ml <= opt_.mach_limit_below_stall : Ml <= opt_.mach_limit_above_stall;
+    };
+    const bool wrapped = a[l] >= -units::pi && a[l] < units::pi;  // else evaluate_n wraps it first
+    if (wrapped && x <= 90.0 && unsteady_here(sn[l]) && unsteady_here(sm[l])) full |= 1 << l;
+  }
+  for (int l = 0; l < 4; ++l) {
+    if (full & (1 << l)) continue;
+    const std::size_t i = i0 + static_cast<std::size_t>(l);
+    const SectionInput il = in.input(i);
+    const double dd[2] = {add[0][l], nb > 1 ? add[1][l] : 0.0};
+    SectionCoeffs c[2];
+    evaluate_n(il, dd, nb, c);
+    for (int k = 0; k < nb; ++k) out[k].set(i, c[k]);
+  }
+  if (!full) return;
+  // evaluate_n's unsteady branch in every lane (lanes outside `full` are computed and dropped).
+  const MachScaling& m0 = scaling_m0_;
+  const v4d U = load4(in.U + i0);
+  const v4d hc = load4(in.chord + i0) / (2.0 * U);
+  const v4d A = hc * load4(in.alpha_dot + i0);
+  const v4d s = a_deg < 0.0 ? splat(-1.0) : splat(1.0);
+  const v4d aa = s * a_deg, As = s * A;
+  const v4d r = 1.0 - M * M;
+  const v4d root = {std::sqrt(r[0]), std::sqrt(r[1]), std::sqrt(r[2]), std::sqrt(r[3])};
+  v4d pg = 1.0 / root;
+  if (opt_.drop_prandtl_glauert_negative_A) pg = As < 0.0 ? splat(1.0) : pg;
+  const v4d a0n = aa / load4(sn) * m0.alpha_sn_deg;
+  const v4d cn_ratio = load4(cs) / m0.cn_stall;
+  const v4d a0m = aa / load4(sm) * m0.alpha_sm_deg;
+  // sin and cos: sin_cos's series in every lane, the library where |a| > 0.8.
+  const v4d x2 = a * a;
+  v4d ts = 1.0 - x2 / 156.0, tc = 1.0 - x2 / 132.0;
+  ts = 1.0 - x2 / 110.0 * ts;
+  tc = 1.0 - x2 / 90.0 * tc;
+  ts = 1.0 - x2 / 72.0 * ts;
+  tc = 1.0 - x2 / 56.0 * tc;
+  ts = 1.0 - x2 / 42.0 * ts;
+  tc = 1.0 - x2 / 30.0 * tc;
+  ts = 1.0 - x2 / 20.0 * ts;
+  tc = 1.0 - x2 / 12.0 * tc;
+  ts = 1.0 - x2 / 6.0 * ts;
+  tc = 1.0 - x2 / 2.0 * tc;
+  v4d sa = a * ts, ca = tc;
+  double cd[4] = {0.0, 0.0, 0.0, 0.0};
+  GridBracket::At at_A[4] = {};
+  for (int l = 0; l < 4; ++l) {
+    if (!(full & (1 << l))) continue;  // no lookups with another region's (maybe unbounded) values
+    if (std::abs(a[l]) > 0.8) {
+      sa[l] = std::sin(a[l]);
+      ca[l] = std::cos(a[l]);
+    }
+    cd[l] = lookup_.cd_deg(a_deg[l], M[l]);
+    at_A[l] = cn_cells_.bracket_A(As[l]);
+  }
+  const v4d cdv = load4(cd);
+  for (int k = 0; k < nb; ++k) {
+    const v4d B = hc * hc * load4(add[k]);
+    const v4d Bs = s * B;
+    v4d tn{}, tm{};
+    for (int l = 0; l < 4; ++l) {
+      if (!(full & (1 << l))) continue;
+      tn[l] = cn_cells_.lookup_positive(a0n[l], at_A[l], cn_cells_.bracket_B(Bs[l]));
+      tm[l] = cm_cells_.lookup_positive(a0m[l], at_A[l], cm_cells_.bracket_B(Bs[l]));
+    }
+    const v4d cn = s * (tn * pg * cn_ratio);
+    const v4d cl = (cn - cdv * sa) / ca;
+    const v4d cm = s * (tm * pg);
+    const CoeffBatch& o = out[k];
+    for (int l = 0; l < 4; ++l) {
+      if (!(full & (1 << l))) continue;
+      const std::size_t i = i0 + static_cast<std::size_t>(l);
+      o.cn[i] = cn[l];
+      o.cm[i] = cm[l];
+      o.cl[i] = cl[l];
+      o.cd[i] = cd[l];
+      o.A[i] = A[l];
+      o.B[i] = B[l];
+      o.region_cn[i] = Region::Unsteady;
+      o.region_cm[i] = Region::Unsteady;
+    }
+  }
+}
+
 void UacModel::step_batch(const SectionBatch& in, std::span<double>, const CoeffBatch& out) const {
-  for (std::size_t i = 0; i < in.n; ++i) {
+  std::size_t i = 0;
+  for (; i + 4 <= in.n; i += 4) {
+    double add[1][4];
+    for (int l = 0; l < 4; ++l) add[0][l] = in.alpha_ddot[i + static_cast<std::size_t>(l)];
+    evaluate_lanes4(in, i, add, 1, &out);
+  }
+  for (; i < in.n; ++i) {
     const SectionInput ii = in.input(i);
     SectionCoeffs c;
     evaluate_n(ii, &ii.alpha_ddot, 1, &c);
@@ -168,7 +318,18 @@ void UacModel::step_batch(const SectionBatch& in, std::span<double>, const Coeff
 
 void UacModel::step_batch_perturbed_b(const SectionBatch& in, std::span<const double>, const double* d_alpha_ddot,
                                       const CoeffBatch& plus, const CoeffBatch& minus, std::span<double>) const {
-  for (std::size_t i = 0; i < in.n; ++i) {
+  std::size_t i = 0;
+  const CoeffBatch both[2] = {plus, minus};
+  for (; i + 4 <= in.n; i += 4) {
+    double add[2][4];
+    for (int l = 0; l < 4; ++l) {
+      const std::size_t j = i + static_cast<std::size_t>(l);
+      add[0][l] = in.alpha_ddot[j] + d_alpha_ddot[j];
+      add[1][l] = in.alpha_ddot[j] - d_alpha_ddot[j];
+    }
+    evaluate_lanes4(in, i, add, 2, both);
+  }
+  for (; i < in.n; ++i) {
     const SectionInput ip = in.input(i);
     const double add = ip.alpha_ddot;
     const double dd[2] = {add + d_alpha_ddot[i], add - d_alpha_ddot[i]};

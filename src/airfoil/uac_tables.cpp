@@ -154,6 +154,21 @@ double UacTable::node(double alpha_deg, double B, double A) const {
   return at(static_cast<int>(alpha_deg), find(b_, B, "B"), find(a_, A, "A"));
 }
 
+UacCellTable::UacCellTable(const UacTable& t)
+    : bracket_a_(t.bracket_a_), bracket_b_(t.bracket_b_), alpha_max_(t.alpha_max_), n_alpha_(t.n_alpha_),
+      n_b_(t.b_.size() - 1), n_a_(t.a_.size() - 1) {
+  cells_.resize(static_cast<std::size_t>(n_alpha_ - 1) * n_b_ * n_a_);
+  for (int ia = 0; ia + 1 < n_alpha_; ++ia)
+    for (std::size_t ib = 0; ib < n_b_; ++ib)
+      for (std::size_t iA = 0; iA < n_a_; ++iA) {
+        Cell& c = cells_[(static_cast<std::size_t>(ia) * n_b_ + ib) * n_a_ + iA];
+        for (int dA = 0; dA < 2; ++dA)
+          for (int da = 0; da < 2; ++da)
+            for (int db = 0; db < 2; ++db)
+              c.v[4 * dA + 2 * da + db] = t.at(ia + da, static_cast<int>(ib) + db, static_cast<int>(iA) + dA);
+      }
+}
+
 MachScalingTable MachScalingTable::parse(std::string_view csv, const std::string& source, int line_offset) {
   const auto lines = data_lines(csv);
   static const std::string five = "mach,alpha_sn_deg,cn_stall_ss,alpha_sm_original_deg,alpha_sm_revised_deg";

@@ -87,6 +87,7 @@ class UacTable {
   std::vector<double> v_;            // [alpha][b][a], resampled
   std::size_t n_a_ = 0;              // a_.size(): stride of B in v_
   std::size_t n_ba_ = 0;             // b_.size() * a_.size(): stride of alpha in v_
+  friend class UacCellTable;
   double at(int ia, int ib, int iaa) const { return v_[(static_cast<std::size_t>(ia) * b_.size() + ib) * a_.size() + iaa]; }
 };
 
@@ -105,6 +106,70 @@ inline double UacTable::lookup_positive(double alpha_deg, GridBracket::At a_at, 
   };
   return (1 - ta) * bilin(p) + ta * bilin(p + n_ba_);
 }
+
+/// A UacTable with the 8 corners of every (alpha, B, A) cell of the resampled grid stored
+/// together (64 bytes, one cache line), so that a trilinear lookup is one contiguous read
+/// instead of four pairs strided over the table. Built once from the table (the models do it
+/// at construction); the same operations in the same order as UacTable::lookup_positive, so
+/// the same values bit for bit. Cell layout, for the corner (alpha i + da, B j + db, A k + dA):
+/// index 4 dA + 2 da + db, i.e. the four A-low corners, then the four A-high ones.
+class UacCellTable {
+ public:
+  UacCellTable() = default;
+  explicit UacCellTable(const UacTable& t);
+  struct alignas(64) Cell {
+    double v[8];  ///< corner values (layout above), coefficient units
+  };
+  /// UacTable::lookup_positive(alpha_deg, a_at, b_at) from the packed cells.
+  double lookup_positive(double alpha_deg, GridBracket::At a_at, GridBracket::At b_at) const {
+    return interpolate(cell(alpha_deg, a_at.i, b_at.i), frac(alpha_deg), a_at.t, b_at.t);
+  }
+  /// The cell holding alpha (deg, clamped to the table) and the A and B intervals.
+  const Cell& cell(double alpha_deg, int iA, int iB) const {
+    return cells_[(static_cast<std::size_t>(alpha_index(alpha_deg)) * n_b_ + static_cast<std::size_t>(iB)) * n_a_ +
+                  static_cast<std::size_t>(iA)];
+  }
+  /// Fraction in the alpha interval of `cell` (the same clamping as UacTable).
+  double frac(double alpha_deg) const {
+    const double a = std::clamp(alpha_deg, 0.0, alpha_max_);
+    return a - alpha_index(alpha_deg);
+  }
+  /// The trilinear value in a cell, as UacTable::lookup_positive forms it: A first, then B,
+  /// then alpha. The corners are taken two at a time in the lanes of a vector register (the
+  /// layout puts each lane pair next to each other); every lane does the scalar expression's
+  /// products and sums, so the value is the same bit for bit.
+  static double interpolate(const Cell& c, double ta, double tA, double tb) {
+    typedef double v2 __attribute__((vector_size(16)));
+    const double* q = c.v;
+    v2 lo0, lo1, hi0, hi1;  // A-low and A-high corners: {(da 0, db 0), (0, 1)} and {(1, 0), (1, 1)}
+    __builtin_memcpy(&lo0, q, sizeof lo0);
+    __builtin_memcpy(&lo1, q + 2, sizeof lo1);
+    __builtin_memcpy(&hi0, q + 4, sizeof hi0);
+    __builtin_memcpy(&hi1, q + 6, sizeof hi1);
+    const v2 wA0 = {1 - tA, 1 - tA}, wA1 = {tA, tA};
+    const v2 r0 = wA0 * lo0 + wA1 * hi0;  // along A at alpha 0: {B 0, B 1}
+    const v2 r1 = wA0 * lo1 + wA1 * hi1;  // along A at alpha 1
+    const v2 b0 = {r0[0], r1[0]}, b1 = {r0[1], r1[1]};
+    const v2 wb0 = {1 - tb, 1 - tb}, wb1 = {tb, tb};
+    const v2 bl = wb0 * b0 + wb1 * b1;    // along B: {alpha 0, alpha 1}
+    return (1 - ta) * bl[0] + ta * bl[1];
+  }
+  GridBracket::At bracket_A(double A) const { return bracket_a_(A); }
+  GridBracket::At bracket_B(double B) const { return bracket_b_(B); }
+
+ private:
+  int alpha_index(double alpha_deg) const {
+    const double a = std::clamp(alpha_deg, 0.0, alpha_max_);
+    int ia = static_cast<int>(a);
+    if (ia >= n_alpha_ - 1) ia = n_alpha_ - 2;
+    return ia;
+  }
+  std::vector<Cell> cells_;      // [alpha interval][B interval][A interval]
+  GridBracket bracket_a_, bracket_b_;
+  double alpha_max_ = 0.0;       // deg
+  int n_alpha_ = 0;              // resampled 1-degree nodes (cells: n_alpha_ - 1 intervals)
+  std::size_t n_b_ = 0, n_a_ = 0;  // B and A intervals
+};
 
 /// Table IV: steady-state stall parameters vs Mach number used by the scaling.
 struct MachScalingTable {

@@ -274,10 +274,18 @@ TEST(UacFastPath, EqualsTheReferenceBitForBitInEveryRegion) {
   EXPECT_GT((regions[{Region::Unsteady, Region::Steady}]), 10);
 }
 
+// step_batch and step_batch_perturbed_b take the sections four at a time through vector lanes
+// (lanes in other regions by the scalar path, the remainder of the batch too): every lane equal
+// to the reference, with and without the Prandtl-Glauert drop (a per-lane select) and with the
+// revised alpha_sm column.
 TEST(UacFastPath, BatchedCallsEqualTheReferenceBitForBit) {
+  for (int config = 0; config < 3; ++config) {
+  UacOptions opt;
+  opt.drop_prandtl_glauert_negative_A = config == 1;
+  if (config == 2) opt.alpha_sm = AlphaSmColumn::Revised;
   const auto steady = builtin();
-  const UacModel m(steady);
-  const RefUac ref(*steady, uac_data(), UacOptions{});
+  const UacModel m(steady, opt);
+  const RefUac ref(*steady, uac_data(), opt);
   const auto as = alphas_deg();
   const std::size_t n = as.size();
   std::vector<double> al(n), a34(n), ad(n), add(n), U(n), M(n), c(n), pr(n), pa(n), dadd(n);
@@ -323,8 +331,43 @@ TEST(UacFastPath, BatchedCallsEqualTheReferenceBitForBit) {
       const SectionCoeffs want = ref.step(in);
       const SectionCoeffs got{o[k][0][i], o[k][1][i], o[k][2][i], o[k][3][i], rn[k][i], rm[k][i], o[k][4][i], o[k][5][i]};
       if (!same(got, want) && bad++ < 5)
-        ADD_FAILURE() << fmt::format("section {} (alpha {} deg), call {}:\n  got  {}\n  want {}", i, as[i], k,
-                                     show(got), show(want));
+        ADD_FAILURE() << fmt::format("config {}, section {} (alpha {} deg), call {}:\n  got  {}\n  want {}", config, i,
+                                     as[i], k, show(got), show(want));
     }
-  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(bad, 0) << "config " << config;
+  }
+}
+
+// The packed cells (the 8 corners of a Table I/II cell together) against the table's own
+// trilinear lookup: the same operations on the same values, so equal bit for bit, on and
+// between the nodes and beyond every edge (clamped corner values).
+TEST(UacFastPath, PackedCellsEqualTheTableLookupBitForBit) {
+  long n = 0, bad = 0;
+  for (const UacTable* t : {&uac_data().cn, &uac_data().cm}) {
+    const UacCellTable cells(*t);
+    std::vector<double> as;
+    for (int k = -2; k <= 2 * static_cast<int>(t->alpha_max_deg()) + 4; ++k) as.push_back(0.5 * k + 0.013 * (k % 3));
+    as.push_back(t->alpha_max_deg());
+    std::vector<double> Av = {-0.05, 0.05}, Bv = {-0.03, 0.03};
+    for (std::size_t i = 0; i < t->a_values().size(); ++i) {
+      Av.push_back(t->a_values()[i]);
+      if (i + 1 < t->a_values().size()) Av.push_back(0.3 * t->a_values()[i] + 0.7 * t->a_values()[i + 1]);
+    }
+    for (std::size_t i = 0; i < t->b_values().size(); ++i) {
+      Bv.push_back(t->b_values()[i]);
+      if (i + 1 < t->b_values().size()) Bv.push_back(0.6 * t->b_values()[i] + 0.4 * t->b_values()[i + 1]);
+    }
+    for (double a : as)
+      for (double A : Av)
+        for (double B : Bv) {
+          const double want = t->lookup_positive(a, t->bracket_A(A), t->bracket_B(B));
+          const double got = cells.lookup_positive(a, cells.bracket_A(A), cells.bracket_B(B));
+          ++n;
+          if (!same_bits(got, want) && bad++ < 5)
+            ADD_FAILURE() << fmt::format("{}: alpha {}, A {}, B {}: got {:.17g}, want {:.17g}", t->coefficient(), a, A,
+                                         B, got, want);
+        }
+  }
+  EXPECT_EQ(bad, 0) << "of " << n << " lookups";
+  EXPECT_GT(n, 5000);
 }
