@@ -25,6 +25,8 @@ bool UacOptions::IsValid(std::string* why) const {
   return true;
 }
 
+static bool uac_lanes_pay();  // the four-section batch kernel is used (below)
+
 namespace {
 // Two doubles in one register (GCC/Clang vector extension: SSE2 on x86-64, NEON on ARM, plain
 // code elsewhere). Each lane's +, -, *, / is the IEEE operation on that lane, so pairing two
@@ -89,7 +91,8 @@ UacModel::UacModel(std::shared_ptr<const C81Table> steady, UacOptions options, s
       scaling_m0_(interpolate(data_->scaling, 0.0, options.alpha_sm)),
       mach_bracket_(data_->scaling.mach_bracket),
       cn_cells_(data_->cn),
-      cm_cells_(data_->cm) {
+      cm_cells_(data_->cm),
+      lanes_(uac_lanes_pay()) {
   std::string why;
   if (!opt_.IsValid(&why)) throw InputError("aero.uac", why, "valid UAC options");
   const MachScalingTable& t = data_->scaling;
@@ -191,16 +194,23 @@ inline v4d load4(const double* p) {
 inline v4d splat(double x) { return v4d{x, x, x, x}; }
 }  // namespace
 
-// AVX2 (without FMA: the same roundings as the baseline) and the x86-64 baseline, chosen at run
-// time (GCC function multi-versioning); elsewhere one plain build. The four lanes are one AVX
-// register where the CPU has it, two SSE2 registers otherwise: the same results.
+// The four lanes are one AVX register: built for AVX2 without FMA (the same roundings as the
+// baseline: no products are fused), used where the CPU has AVX2 (lanes_). On the x86-64
+// baseline the lanes are two SSE2 registers each and were measured no faster than the scalar
+// loop on the rotor's batches (0.97-0.99x), so there the batch calls keep the scalar loop;
+// the results are the same either way.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
-#define SF_UAC_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#define SF_UAC_LANES_TARGET __attribute__((target("avx2")))
+static bool uac_lanes_pay() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
 #else
-#define SF_UAC_MULTIVERSION
+#define SF_UAC_LANES_TARGET
+static bool uac_lanes_pay() { return false; }
 #endif
 
-SF_UAC_MULTIVERSION
+SF_UAC_LANES_TARGET
 void UacModel::evaluate_lanes4(const SectionBatch& in, std::size_t i0, const double (*add)[4], int nb,
                                const CoeffBatch* out) const {
   const v4d a = load4(in.alpha + i0);
@@ -303,7 +313,7 @@ void UacModel::evaluate_lanes4(const SectionBatch& in, std::size_t i0, const dou
 
 void UacModel::step_batch(const SectionBatch& in, std::span<double>, const CoeffBatch& out) const {
   std::size_t i = 0;
-  for (; i + 4 <= in.n; i += 4) {
+  for (; lanes_ && i + 4 <= in.n; i += 4) {
     double add[1][4];
     for (int l = 0; l < 4; ++l) add[0][l] = in.alpha_ddot[i + static_cast<std::size_t>(l)];
     evaluate_lanes4(in, i, add, 1, &out);
@@ -320,7 +330,7 @@ void UacModel::step_batch_perturbed_b(const SectionBatch& in, std::span<const do
                                       const CoeffBatch& plus, const CoeffBatch& minus, std::span<double>) const {
   std::size_t i = 0;
   const CoeffBatch both[2] = {plus, minus};
-  for (; i + 4 <= in.n; i += 4) {
+  for (; lanes_ && i + 4 <= in.n; i += 4) {
     double add[2][4];
     for (int l = 0; l < 4; ++l) {
       const std::size_t j = i + static_cast<std::size_t>(l);

@@ -69,6 +69,7 @@ class UacModel final : public SectionModel {
   GridBracket mach_bracket_;       // Table IV Mach grid (a copy of data_->scaling.mach_bracket)
   std::vector<MachScaling> iv_;    // Table IV rows with the selected alpha_sm column
   UacCellTable cn_cells_, cm_cells_;  // Tables I and II with each cell's 8 corners together
+  bool lanes_ = false;             // batches go through evaluate_lanes4 (the CPU has AVX2)
 
   MachScaling scaling_at(double mach) const;
   /// The evaluation of n <= 2 inputs that differ only in alpha_ddot (in.alpha_ddot replaced by
@@ -77,7 +78,8 @@ class UacModel final : public SectionModel {
   /// Sections i0 .. i0+3 of a batch, four at a time in the lanes of vector registers, for the
   /// ones in the scaled-unsteady region of both C_n and C_m (the rotor's usual case); nb = 1 or 2
   /// sets of alpha_ddot (add[k][l], lane l) written to out[k]. The other lanes are evaluated by
-  /// evaluate_n. The same operations in the same order as evaluate_n in every lane.
+  /// evaluate_n. The same operations in the same order as evaluate_n in every lane. Used by the
+  /// batch calls where it pays (lanes_); they are the scalar loop otherwise.
   void evaluate_lanes4(const SectionBatch& in, std::size_t i0, const double (*add)[4], int nb,
                        const CoeffBatch* out) const;
 };
