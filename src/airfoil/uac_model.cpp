@@ -180,18 +180,19 @@ SectionCoeffs UacModel::step(const SectionInput& in, std::span<double>) const {
 }
 
 // The v4d values below never cross a function boundary of this file's interface (the helpers
-// are inline): GCC's note that an AVX vector argument changes the ABI does not apply.
+// are always inlined, also without optimization): GCC's note that an AVX vector argument
+// changes the ABI does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 namespace {
 // Four doubles (two SSE2 registers, one AVX register). As with v2d, every lane does the IEEE
 // operation of the scalar code, so each lane's result is the scalar evaluation's bit for bit.
 typedef double v4d __attribute__((vector_size(32)));
-inline v4d load4(const double* p) {
+__attribute__((always_inline)) inline v4d load4(const double* p) {
   v4d v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-inline v4d splat(double x) { return v4d{x, x, x, x}; }
+__attribute__((always_inline)) inline v4d splat(double x) { return v4d{x, x, x, x}; }
 }  // namespace
 
 // The four lanes are one AVX register: built for AVX2 without FMA (the same roundings as the
