@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "airfoil/polar_lookup.hpp"
+#include "core/fast_math.hpp"
 #include "core/units.hpp"
 
 namespace stallflutter::airfoil {
@@ -11,14 +13,17 @@ SectionCoeffs quasi_steady_coeffs(const PolarLookup& t, const SectionInput& in, 
   SectionCoeffs c;
   c.A = in.A();
   c.B = in.B();
-  const double a = wrap_angle(in.alpha);
-  const double a34 = wrap_angle(in.alpha_three_quarter());
+  const double a = wrap_angle_fast(in.alpha);
+  const double a34 = wrap_angle_fast(in.alpha_three_quarter());
   // Circulatory force from the 3/4-chord angle, resolved with the geometric (c/4) angle
   // between the chord and the resultant velocity.
   const PolarLookup::Coeffs s = t.at(a34, in.mach);
   c.cl = s.cl;
   c.cd = s.cd;
-  c.cn = c.cl * std::cos(a) + c.cd * std::sin(a);
+  // sin and cos by the series below 0.5 rad (core/fast_math.hpp: no rounding-mode switch).
+  double sa, ca;
+  fastmath::sin_cos_small(a, sa, ca);
+  c.cn = c.cl * ca + c.cd * sa;
   // Eq. (49): theoretical moment about c/4 for pitching about c/4 (damping in pitch), with the
   // pitch rate and acceleration of the chord: plunge and inflow changes act through alpha_34.
   const double hc = in.chord / (2.0 * in.U);

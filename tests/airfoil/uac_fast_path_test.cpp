@@ -20,6 +20,7 @@
 #include "airfoil/c81.hpp"
 #include "airfoil/uac_model.hpp"
 #include "airfoil/uac_tables.hpp"
+#include "core/fast_math.hpp"
 #include "core/units.hpp"
 
 using namespace stallflutter;
@@ -126,7 +127,9 @@ struct RefUac {
     const double a34 = units::to_deg(wrap_angle(in.alpha_three_quarter()));
     c.cl = ref_c81(st.cl, a34, in.mach);
     c.cd = ref_c81(st.cd, a34, in.mach);
-    c.cn = c.cl * std::cos(a) + c.cd * std::sin(a);
+    double sa, ca;  // the quasi-steady coefficients' sin and cos (series below 0.5 rad)
+    fastmath::sin_cos_small(a, sa, ca);
+    c.cn = c.cl * ca + c.cd * sa;
     const double hc = in.chord / (2.0 * in.U);
     const double Ap = std::isnan(in.pitch_rate) ? c.A : hc * in.pitch_rate;
     const double Bp = std::isnan(in.pitch_accel) ? c.B : hc * hc * in.pitch_accel;
