@@ -194,7 +194,7 @@ void prepare_workspace(const RotorModel& m, RotorData& d) {
   w.bj_g.assign(ns * static_cast<std::size_t>(m.torsion.size() + 1), 0.0);
   w.bj_kfa.assign(ns * static_cast<std::size_t>(n), 0.0);
   for (VectorXd* v : {&w.qp, &w.qdp, &w.rhs_lin, &w.qdd, &w.q1, &w.qd1, &w.F, &w.rhs, &w.next, &w.F0, &w.Cw, &w.Sw,
-                      &w.Jq, &w.G, &w.Fa, &w.tol_q})
+                      &w.Jq, &w.tol_q})
     v->setZero(n);
   for (MatrixXd* a : {&w.J, &w.A, &w.M_live, &w.K_live, &w.Jmax, &w.Mp}) a->setZero(n, n);
   w.llt.compute(MatrixXd::Identity(n, n));
@@ -211,7 +211,10 @@ void prepare_azimuth(const RotorModel& m, RotorData& d, double psi) {
   blade::PointArrays& pt = w.pt;
   const Families fam(m);
   const ControlPitch cp = control_pitch(m, d, psi);
+  const AzimuthTrig tr(psi);
   w.psi = psi;
+  w.sin_psi = tr.s1;
+  w.cos_psi = tr.c1;
   w.th_c = cp.th;
   w.th_c_d = cp.th_d;
   w.th_c_dd = cp.th_dd;
@@ -242,7 +245,7 @@ void prepare_azimuth(const RotorModel& m, RotorData& d, double psi) {
     // the blade's rotation in the rotating fuselage, on the rigid blade position r e_r; products
     // of fuselage rates with elastic coordinates or cg offsets are neglected (report assumption 13).
     const HubState& hb = *d.hub;
-    const double W = m.omega, cps0 = std::cos(psi), sps0 = std::sin(psi);
+    const double W = m.omega, cps0 = tr.c1, sps0 = tr.s1;
     const Eigen::Vector3d& f = hb.specific_force;
     const Eigen::Vector3d& om = hb.omega;
     const Eigen::Vector3d& wd = hb.omega_dot;
@@ -259,9 +262,6 @@ void prepare_azimuth(const RotorModel& m, RotorData& d, double psi) {
 
   // Stations: inflow, and the previous step's elastic-torsion acceleration (report B).
   blade::StationArrays& st = w.st;
-  const AzimuthTrig tr(psi);
-  w.sin_psi = tr.s1;
-  w.cos_psi = tr.c1;
   for (std::size_t s = 0; s < st.n; ++s) {
     const auto [lam, lam_d] = inflow(m, d, m.st_r[s], psi, tr);
     st.lam[s] = lam;
@@ -594,7 +594,7 @@ void rotor_outputs(const RotorModel& m, RotorData& d, const VectorXd& q, const V
   if (m.config.aero.enabled) {
     // Rotor forces: the section force in the lagged blade frame (drag along -e_t', lift tilted
     // inboard by the flap slope) resolved into shaft axes at the blade azimuth.
-    const double cpsi = std::cos(psi), spsi = std::sin(psi);
+    const double cpsi = d.ws.cos_psi, spsi = d.ws.sin_psi;  // psi = d.ws.psi
     for (std::size_t s = 0; s < st.n; ++s) {
       const double dr = m.st_dr[s], fz = st.fz[s], fx = st.fx[s];
       aero_moment += st.m_ea[s] * dr;
@@ -825,7 +825,7 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
   double hz = 0, hc = 0, hs = 0, ha = 0, ht = 0;  // hub terms of the manoeuvres
   if (d.hub) {
     const HubState& hb = *d.hub;
-    const double cps0 = std::cos(psi), sps0 = std::sin(psi);
+    const double cps0 = ws.cos_psi, sps0 = ws.sin_psi;  // psi = ws.psi (prepared above)
     const Eigen::Vector3d& f = hb.specific_force;
     const Eigen::Vector3d& om = hb.omega;
     const Eigen::Vector3d& omd = hb.omega_dot;
@@ -906,7 +906,7 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
     Mt.z() += lag_damper_moment(m, qd[m.rigid_lag] / (m.radius - m.hinge));  // [rotors] linear or table
   }
   const Eigen::Vector3d Mh = Mt + Eigen::Vector3d(0.0, -e * L.force.z(), e * L.force.y());
-  const double cb = std::cos(psi), sb = std::sin(psi);
+  const double cb = ws.cos_psi, sb = ws.sin_psi;
   auto to_shaft = [&](const Eigen::Vector3d& r) {
     return Eigen::Vector3d(r.x() * cb - r.y() * sb, r.x() * sb + r.y() * cb, r.z());
   };

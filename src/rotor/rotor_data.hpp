@@ -139,7 +139,7 @@ struct StepWorkspace {
   Eigen::VectorXd Cw, Sw;              ///< int m y_cg cos(theta_0) phi, int m y_cg sin(theta_0) phi at psi, kg m
   Eigen::MatrixXd J, A, M_live, K_live;  ///< B-Jacobian, Newton matrix, manoeuvre matrices
   Eigen::VectorXd tol_q;               ///< per-mode test: the bound on each |delta q_i| of this step, m or rad
-  Eigen::VectorXd Jq, G, Fa;           ///< J qdd; pitch shapes and load shapes of one station (B-Jacobian)
+  Eigen::VectorXd Jq;                  ///< J qdd (B-Jacobian times the accelerations)
   Eigen::MatrixXd Jmax, Mp;            ///< inertia rule: the larger-slope Jacobian and the pitch block
   std::vector<double> bj_g, bj_kfa;    ///< B-Jacobian: pitch shapes (stations x pitch coordinates) and k times the load shapes (stations x n_dof) of the stations with B-slopes
   std::vector<double> fore_ku, fore_kud, fore_kudd;  ///< force summation: the factors of each pair of model.pt_G for u, u_dot, u_ddot, m^2 (per m of G) and rates
