@@ -136,6 +136,39 @@ void group_stations_by_airfoil(RotorModel& m) {
   }
 }
 
+std::vector<Eigen::MatrixXd> foreshortening_integrals(const RotorModel& m, const std::vector<int>& family,
+                                                      const std::vector<double>& radii) {
+  const int nf = static_cast<int>(family.size());
+  if (nf == 0) return std::vector<Eigen::MatrixXd>(radii.size());
+  const int ng = 600;  // grid intervals
+  std::vector<Eigen::MatrixXd> G(ng + 1, Eigen::MatrixXd::Zero(nf, nf));
+  Eigen::VectorXd sf(nf), sprev(nf);
+  double rprev = m.hinge;
+  for (int g = 0; g <= ng; ++g) {
+    const double rg = m.hinge + (m.radius - m.hinge) * g / ng;
+    for (int a = 0; a < nf; ++a)
+      sf[a] = structure::evaluate(m.modes, *m.dof_modes[family[a]], std::clamp(rg, m.hinge, m.radius)).slope;
+    if (g > 0) G[g] = G[g - 1] + 0.5 * (rg - rprev) * (sf * sf.transpose() + sprev * sprev.transpose());
+    sprev = sf;
+    rprev = rg;
+  }
+  std::vector<Eigen::MatrixXd> out;
+  out.reserve(radii.size());
+  for (const double r : radii) {
+    const double x = (r - m.hinge) / (m.radius - m.hinge) * ng;
+    const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
+    const double t = std::clamp(x - g, 0.0, 1.0);
+    out.push_back((1 - t) * G[g] + t * G[g + 1]);
+  }
+  return out;
+}
+
+void put_pair_columns(const Eigen::MatrixXd& G, int row, int c0, Eigen::MatrixXd& out) {
+  int c = c0;
+  for (int a = 0; a < G.rows(); ++a)
+    for (int b = a; b < G.cols(); ++b) out(row, c++) = G(a, b);
+}
+
 std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
   check_options(config);
   auto mp = std::make_shared<RotorModel>();
@@ -267,55 +300,17 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
   const int nlg = static_cast<int>(m.lag.size());
   const int pairs_f = nf * (nf + 1) / 2, pairs_l = nlg * (nlg + 1) / 2;
   m.pt_G.setZero(static_cast<int>(m.points.size()), pairs_f + pairs_l);
-  if (nlg > 0) {
-    const int ng = 600;
-    std::vector<Eigen::MatrixXd> G(ng + 1, Eigen::MatrixXd::Zero(nlg, nlg));
-    Eigen::VectorXd v, s, sprev(nlg);
-    double rprev = m.hinge;
-    for (int g = 0; g <= ng; ++g) {
-      const double rg = m.hinge + (m.radius - m.hinge) * g / ng;
-      shapes(rg, v, s, nullptr);
-      Eigen::VectorXd sl(nlg);
-      for (int a = 0; a < nlg; ++a) sl[a] = s[m.lag[a]];
-      if (g > 0) G[g] = G[g - 1] + 0.5 * (rg - rprev) * (sl * sl.transpose() + sprev * sprev.transpose());
-      sprev = sl;
-      rprev = rg;
-    }
-    for (std::size_t pi = 0; pi < m.points.size(); ++pi) {
-      const double x = (m.points[pi].r - m.hinge) / (m.radius - m.hinge) * ng;
-      const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
-      const double t = std::clamp(x - g, 0.0, 1.0);
-      const Eigen::MatrixXd Gp = (1 - t) * G[g] + t * G[g + 1];
-      int c = pairs_f;
-      for (int a = 0; a < nlg; ++a)
-        for (int b = a; b < nlg; ++b) m.pt_G(static_cast<int>(pi), c++) = Gp(a, b);
-    }
-  }
-  if (nf > 0) {
-    const int ng = 600;
-    std::vector<double> rg(ng + 1);
-    std::vector<Eigen::MatrixXd> G(ng + 1, Eigen::MatrixXd::Zero(nf, nf));
-    Eigen::VectorXd v, s, sprev(nf);
-    for (int g = 0; g <= ng; ++g) {
-      rg[g] = m.hinge + (m.radius - m.hinge) * g / ng;
-      shapes(rg[g], v, s, nullptr);
-      Eigen::VectorXd sf(nf);
-      for (int a = 0; a < nf; ++a) sf[a] = s[m.flap[a]];
-      if (g > 0) G[g] = G[g - 1] + 0.5 * (rg[g] - rg[g - 1]) * (sf * sf.transpose() + sprev * sprev.transpose());
-      sprev = sf;
-    }
-    for (std::size_t pi = 0; pi < m.points.size(); ++pi) {
-      const auto& p = m.points[pi];
-      const double x = (p.r - m.hinge) / (m.radius - m.hinge) * ng;
-      const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
-      const double t = std::clamp(x - g, 0.0, 1.0);
-      const Eigen::MatrixXd Gp = (1 - t) * G[g] + t * G[g + 1];
-      int c = 0;
-      for (int a = 0; a < nf; ++a)
-        for (int b = a; b < nf; ++b) m.pt_G(static_cast<int>(pi), c++) = Gp(a, b);
+  std::vector<double> radii;
+  for (const auto& p : m.points) radii.push_back(p.r);
+  const std::vector<Eigen::MatrixXd> G_flap = foreshortening_integrals(m, m.flap, radii);
+  const std::vector<Eigen::MatrixXd> G_lag = foreshortening_integrals(m, m.lag, radii);
+  for (std::size_t pi = 0; pi < m.points.size(); ++pi) {
+    const auto& p = m.points[pi];
+    if (nf > 0) put_pair_columns(G_flap[pi], static_cast<int>(pi), 0, m.pt_G);
+    if (nlg > 0) put_pair_columns(G_lag[pi], static_cast<int>(pi), pairs_f, m.pt_G);
+    if (nf > 0)
       for (std::size_t j = 0; j < m.lag.size(); ++j)
-        m.coriolis[j] += (p.w * 2.0 * p.m * m.omega * p.phi[m.lag[j]]) * Gp;
-    }
+        m.coriolis[j] += (p.w * 2.0 * p.m * m.omega * p.phi[m.lag[j]]) * G_flap[pi];
   }
 
   const auto& f = config.flight;

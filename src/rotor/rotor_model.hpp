@@ -324,4 +324,17 @@ void group_stations_by_airfoil(RotorModel& m);
 /// inconsistent options (naming the deck key).
 std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config);
 
+/// Foreshortening integrals G_ab(r) = int_e^r phi_a' phi_b' over the coordinates `family` (the
+/// flap or the lag coordinates of the model) at each of `radii`, m: the trapezoid rule on a
+/// uniform grid of 600 intervals from the hinge to the tip, interpolated linearly in r. The radial
+/// shortening of a point at r is u = -1/2 sum_ab G_ab(r) q_a q_b (docs/blade_response.md). Needs
+/// only the model's modes, dof_modes, hinge and radius (build_rotor_model calls it for pt_G and
+/// the Coriolis tensor; force summation at other radii, rotor/section_loads.hpp).
+std::vector<Eigen::MatrixXd> foreshortening_integrals(const RotorModel& m, const std::vector<int>& family,
+                                                      const std::vector<double>& radii);
+
+/// The upper triangle of the symmetric G into row `row` of `out`, pair (a, b), a <= b, in the
+/// order (0,0), (0,1), ..., (1,1), ... from column c0 (the order of blade::foreshortening_factors).
+void put_pair_columns(const Eigen::MatrixXd& G, int row, int c0, Eigen::MatrixXd& out);
+
 }  // namespace stallflutter::rotor

@@ -42,41 +42,6 @@ BladeState blade_state(const RotorModel& m, const RotorData& d) {
   return s;
 }
 
-namespace {
-
-// Foreshortening integrals G_ab(r) = int_e^r phi_a' phi_b' over the coordinates of one bending
-// family (flap or lag), by the same trapezoid grid as the model (rotor_model.cpp), interpolated at
-// r: into the columns c0, c0 + 1, ... of `out`, one per pair a <= b (G is symmetric), in the
-// order of blade::foreshortening_factors.
-void foreshortening(const RotorModel& m, const std::vector<double>& radii, const std::vector<int>& fam, int c0,
-                    MatrixXd& out) {
-  const int nf = static_cast<int>(fam.size());
-  if (nf == 0) return;
-  const int ng = 600;
-  std::vector<MatrixXd> G(ng + 1, MatrixXd::Zero(nf, nf));
-  std::vector<double> rg(ng + 1);
-  VectorXd sprev(nf);
-  for (int g = 0; g <= ng; ++g) {
-    rg[g] = m.hinge + (m.radius - m.hinge) * g / ng;
-    VectorXd sf(nf);
-    for (int a = 0; a < nf; ++a)
-      sf[a] = structure::evaluate(m.modes, *m.dof_modes[fam[a]], std::clamp(rg[g], m.hinge, m.radius)).slope;
-    if (g > 0) G[g] = G[g - 1] + 0.5 * (rg[g] - rg[g - 1]) * (sf * sf.transpose() + sprev * sprev.transpose());
-    sprev = sf;
-  }
-  for (std::size_t i = 0; i < radii.size(); ++i) {
-    const double x = (radii[i] - m.hinge) / (m.radius - m.hinge) * ng;
-    const int g = std::clamp(static_cast<int>(x), 0, ng - 1);
-    const double t = std::clamp(x - g, 0.0, 1.0);
-    const MatrixXd Gp = (1 - t) * G[g] + t * G[g + 1];
-    int c = c0;
-    for (int a = 0; a < nf; ++a)
-      for (int b = a; b < nf; ++b) out(static_cast<int>(i), c++) = Gp(a, b);
-  }
-}
-
-}  // namespace
-
 SectionLoadPoint::SectionLoadPoint(const RotorModel& m, double r0) : m_(&m), r0_(std::clamp(r0, m.hinge, m.radius)) {
   const int n = m.n_dof;
   const auto& blade = m.config.blade;
@@ -137,8 +102,12 @@ SectionLoadPoint::SectionLoadPoint(const RotorModel& m, double r0) : m_(&m), r0_
   const int nfl = static_cast<int>(m.flap.size()), nlg = static_cast<int>(m.lag.size());
   const int pairs_f = nfl * (nfl + 1) / 2;
   G_.setZero(np, pairs_f + nlg * (nlg + 1) / 2);
-  foreshortening(m, radii, m.flap, 0, G_);
-  foreshortening(m, radii, m.lag, pairs_f, G_);
+  const std::vector<MatrixXd> G_flap = foreshortening_integrals(m, m.flap, radii);
+  const std::vector<MatrixXd> G_lag = foreshortening_integrals(m, m.lag, radii);
+  for (int p = 0; p < np; ++p) {
+    if (nfl > 0) put_pair_columns(G_flap[p], p, 0, G_);
+    if (nlg > 0) put_pair_columns(G_lag[p], p, pairs_f, G_);
+  }
   // Aerodynamic strips: the part of each strip outboard of r0, its load at the part's midpoint.
   for (int s = 0; s < m.n_stations(); ++s) {
     const auto& a = m.stations[s];
