@@ -79,10 +79,19 @@ std::pair<double, double> inflow(const RotorModel& m, const RotorData& d, double
 double rigid_flap_scale(const RotorModel& m) { return 1.0 / (m.radius - m.hinge); }
 
 std::string where(const RotorModel& m, const RotorData& d, double r) {
-  const double psi_deg = std::fmod((d.psi + d.psi_offset) / units::deg, 360.0);
-  return fmt::format("blade {}, r/R = {:.3f}, psi = {:.1f} deg, revolution {}, t = {:.4f} s",
-                     static_cast<int>(std::lround(d.psi_offset / (2 * pi) * m.config.blade.rotor.blades)),
-                     r / m.radius, psi_deg, static_cast<int>(d.psi / (2 * pi)) + 1, d.step * m.dt);
+  // The azimuth of the evaluation that failed -- the workspace's (prepare_azimuth): a step's new
+  // azimuth or one of the quasi-static start's -- not the last committed one.
+  const double psi0 = d.ws.psi - d.psi_offset;  // blade 0's azimuth at the evaluation
+  double psi_deg = std::fmod(d.ws.psi / units::deg, 360.0);
+  if (psi_deg < 0) psi_deg += 360.0;
+  const int blade = static_cast<int>(std::lround(d.psi_offset / (2 * pi) * m.config.blade.rotor.blades));
+  if (d.ws.quasi_static_start)
+    return fmt::format("blade {}, r/R = {:.3f}, psi = {:.1f} deg, in the quasi-static start (the mean loads over "
+                       "the azimuth before the first step)",
+                       blade, r / m.radius, psi_deg);
+  return fmt::format("blade {}, r/R = {:.3f}, psi = {:.1f} deg, revolution {}, t = {:.4f} s", blade, r / m.radius,
+                     psi_deg, static_cast<int>(std::floor(psi0 / (2 * pi))) + 1,
+                     d.step * m.dt + (psi0 - d.psi) / m.omega);
 }
 
 /// Coriolis force of the radial foreshortening (flap-lag): a gyroscopic pair G(q) qd with G
@@ -1026,24 +1035,32 @@ void initialize(const RotorModel& m, RotorData& d, const RotorInputs& inputs) {
   settle.first_step = true;
   settle.with_coriolis = false;
   const Eigen::LDLT<MatrixXd> ldlt(Kmean);
-  for (int pass = 0; pass < 4; ++pass) {
-    Fmean.setZero();
-    try {
-      for (int a = 0; a < na; ++a) {
-        prepare_azimuth(m, d, 2 * pi * a / na);
-        forces(m, d, d.q, zero, zero, d.ws.state, F, settle);  // the settled states are scratch here
-        Fmean += F / na;
+  {
+    // Error locations (where()) name the start while it runs; reset on leaving, by an exception too.
+    struct StartFlag {
+      bool& f;
+      explicit StartFlag(bool& flag) : f(flag) { f = true; }
+      ~StartFlag() { f = false; }
+    } start_flag(d.ws.quasi_static_start);
+    for (int pass = 0; pass < 4; ++pass) {
+      Fmean.setZero();
+      try {
+        for (int a = 0; a < na; ++a) {
+          prepare_azimuth(m, d, 2 * pi * a / na);
+          forces(m, d, d.q, zero, zero, d.ws.state, F, settle);  // the settled states are scratch here
+          Fmean += F / na;
+        }
+      } catch (const NonPhysicalError& e) {
+        if (pass == 0) throw;
+        startup_failure(m, d, Kmean, d.q, e.what());
       }
-    } catch (const NonPhysicalError& e) {
-      if (pass == 0) throw;
-      startup_failure(m, d, Kmean, d.q, e.what());
+      const VectorXd qn = ldlt.solve(Fmean);
+      bool ok = qn.allFinite() && ldlt.info() == Eigen::Success;
+      for (int i = 0; ok && i < n; ++i)
+        ok = std::abs(qn[i]) <= (m.dof_kind[i] == DofKind::Torsion ? 1.0 : m.radius);
+      if (!ok) startup_failure(m, d, Kmean, qn, fmt::format("pass {} of the mean-load iteration", pass + 1));
+      d.q = qn;
     }
-    const VectorXd qn = ldlt.solve(Fmean);
-    bool ok = qn.allFinite() && ldlt.info() == Eigen::Success;
-    for (int i = 0; ok && i < n; ++i)
-      ok = std::abs(qn[i]) <= (m.dof_kind[i] == DofKind::Torsion ? 1.0 : m.radius);
-    if (!ok) startup_failure(m, d, Kmean, qn, fmt::format("pass {} of the mean-load iteration", pass + 1));
-    d.q = qn;
   }
   // Accelerations at psi = 0 and the section states.
   mass_stiffness_at_pitch(m, control_pitch_at(d.in.controls, 0.0), M, K);

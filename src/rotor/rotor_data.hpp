@@ -147,6 +147,7 @@ struct StepWorkspace {
   Eigen::LLT<Eigen::MatrixXd> llt;     ///< inertia rule's test
   // The azimuth of the step being solved and what depends on it alone.
   double psi = 0;                      ///< this blade's azimuth, rad
+  bool quasi_static_start = false;     ///< initialize()'s mean-load passes are running (error locations say so)
   double sin_psi = 0, cos_psi = 1;     ///< sin and cos of psi (the stations' angle addition), -
   double th_c = 0, th_c_d = 0, th_c_dd = 0;  ///< control pitch and its rates, rad, rad/s, rad/s^2
   double hub_pitch_rate = 0;           ///< manoeuvres: Omega (p_y cos psi - p_x sin psi), rad/s^2

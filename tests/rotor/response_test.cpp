@@ -249,8 +249,17 @@ TEST(BladeResponse, NonPhysicalStatesStopTheRun) {
     solve_rotor(*m, d);
     FAIL() << "expected a NonPhysicalError";
   } catch (const NonPhysicalError& e) {
-    EXPECT_NE(std::string(e.what()).find("Mach"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("psi"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Mach"), std::string::npos) << what;
+    // The location is the azimuth where the section went supersonic: on the advancing side
+    // (u_T = Omega r + V sin psi, psi = 0 downstream), here in the quasi-static start's mean-load
+    // pass over 24 azimuths -- not the last committed azimuth (0 before the first step).
+    const auto at = what.find("psi = ");
+    ASSERT_NE(at, std::string::npos) << what;
+    const double psi_deg = std::stod(what.substr(at + 6));
+    EXPECT_GT(psi_deg, 0.0) << what;
+    EXPECT_LT(psi_deg, 180.0) << what;
+    EXPECT_NE(what.find("quasi-static start"), std::string::npos) << what;
   }
 }
 
