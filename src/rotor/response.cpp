@@ -908,43 +908,40 @@ void root_loads(const RotorModel& m, RotorData& d, double psi) {
 
 [[noreturn]] void startup_failure(const RotorModel& m, const RotorData& d, const MatrixXd& Kmean, const VectorXd& q,
                                   const std::string& what) {
-  std::string cause;
+  // The error's value is the number that failed: a mode's mean stiffness when it has none, else
+  // the mean tip value of the mode furthest beyond its limit (1 rad in torsion, R in bending).
+  const std::string at = fmt::format("blade 0 before the first step, theta75 = {:.2f} deg, mu = {:.3f}",
+                                     d.in.controls.theta75 / units::deg, d.in.mu);
   for (int i = 0; i < m.n_dof; ++i)
-    if (!(Kmean(i, i) > 0.0)) {
-      cause = fmt::format("mode {} has no stiffness (K = {:.3g}): check its frequency, the control-system stiffness "
-                          "(torsion) or the lag/flap hinge data",
-                          m.dof_modes[i]->name, Kmean(i, i));
-      break;
+    if (!(Kmean(i, i) > 0.0))
+      throw NonPhysicalError(fmt::format("mean stiffness of mode {} (the start-up equilibrium of the mean loads "
+                                         "failed: {})",
+                                         m.dof_modes[i]->name, what),
+                             at + ": the mode has no stiffness; check its frequency, the control-system stiffness "
+                                  "(torsion) or the lag/flap hinge data",
+                             Kmean(i, i));
+  int worst = 0;
+  double ratio = -1;
+  for (int i = 0; i < m.n_dof; ++i) {
+    const double lim = m.dof_kind[i] == DofKind::Torsion ? 1.0 : m.radius;
+    const double r = std::isfinite(q[i]) ? std::abs(q[i]) / lim : 1e300;
+    if (r > ratio) {
+      ratio = r;
+      worst = i;
     }
-  if (cause.empty()) {
-    int worst = 0;
-    double ratio = -1;
-    for (int i = 0; i < m.n_dof; ++i) {
-      const double lim = m.dof_kind[i] == DofKind::Torsion ? 1.0 : m.radius;
-      const double r = std::isfinite(q[i]) ? std::abs(q[i]) / lim : 1e300;
-      if (r > ratio) {
-        ratio = r;
-        worst = i;
-      }
-    }
-    const DofKind k = m.dof_kind[worst];
-    cause = k == DofKind::Torsion
-                ? fmt::format("mode {}: the mean nose-up aerodynamic and centrifugal pitching moments exceed the torsional "
-                              "stiffness (torsional divergence: collective beyond stall, elastic axis far aft of the "
-                              "aerodynamic centre, or a soft control system)",
-                              m.dof_modes[worst]->name)
-            : k == DofKind::Lag
-                ? fmt::format("mode {}: the mean in-plane loads (drag, cg-offset centrifugal force) exceed the lag "
-                              "stiffness",
-                              m.dof_modes[worst]->name)
-                : fmt::format("mode {}: the mean thrust exceeds the flap stiffness (collective far beyond the "
-                              "operating range?)",
-                              m.dof_modes[worst]->name);
   }
-  throw NonPhysicalError(fmt::format("start-up equilibrium of the mean loads failed ({}); likely cause: {}", what, cause),
-                         fmt::format("blade 0 before the first step, theta75 = {:.2f} deg, mu = {:.3f}",
-                                     d.in.controls.theta75 / units::deg, d.in.mu),
-                         0.0);
+  const DofKind k = m.dof_kind[worst];
+  const std::string cause =
+      k == DofKind::Torsion
+          ? "the mean nose-up aerodynamic and centrifugal pitching moments exceed the torsional stiffness (torsional "
+            "divergence: collective beyond stall, elastic axis far aft of the aerodynamic centre, or a soft control "
+            "system)"
+      : k == DofKind::Lag ? "the mean in-plane loads (drag, cg-offset centrifugal force) exceed the lag stiffness"
+                          : "the mean thrust exceeds the flap stiffness (collective far beyond the operating range?)";
+  throw NonPhysicalError(fmt::format("mean tip {} of mode {}, {} (the start-up equilibrium of the mean loads failed: {})",
+                                     k == DofKind::Torsion ? "twist" : "deflection", m.dof_modes[worst]->name,
+                                     k == DofKind::Torsion ? "rad" : "m", what),
+                         at + "; likely cause: " + cause, q[worst]);
 }
 
 }  // namespace

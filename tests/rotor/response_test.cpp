@@ -263,6 +263,27 @@ TEST(BladeResponse, NonPhysicalStatesStopTheRun) {
   }
 }
 
+TEST(BladeResponse, StartupDivergenceNamesTheModeAndItsDeflection) {
+  // A control system with almost no stiffness (1 ft lb/rad against ~5e4): the mean pitching
+  // moments twist the blade beyond 1 rad in the start-up equilibrium. The error names the torsion
+  // mode, the cause and the failed mean tip twist itself (beyond the 1 rad limit), not a 0.
+  auto cfg = reference({"rotor.control_stiffness=1"});
+  const auto m = build_rotor_model(cfg);
+  RotorData d;
+  try {
+    solve_rotor(*m, d);
+    FAIL() << "expected a NonPhysicalError";
+  } catch (const NonPhysicalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("mean tip twist of mode torsion"), std::string::npos) << what;
+    EXPECT_NE(what.find("torsional divergence"), std::string::npos) << what;
+    const auto at = what.find(") = ");
+    ASSERT_NE(at, std::string::npos) << what;
+    const double value = std::stod(what.substr(at + 4));
+    EXPECT_TRUE(!std::isfinite(value) || std::abs(value) > 1.0) << what;
+  }
+}
+
 TEST(BladeResponse, ReportStudyTrends) {
   // The report's qualitative findings at mu = 0.4 (Figures 27-28, 34): unsteady aerodynamics
   // give more lift than steady at the same collective in deep stall, and larger moments, total
