@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers the sub-commands share: warnings on stderr, the list of failed cases of a
 // sweep or study, the default output folder of a single run.
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <string>
@@ -19,15 +20,40 @@ inline void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "stallflutter: warning: " << w << "\n";
 }
 
-/// Warnings of many cases, each distinct text once with the number of cases that gave it.
+/// Warnings of many cases, each kind once with the number of cases that gave it: texts that
+/// differ only in their numbers (steps at the iteration limit, 10 of 7920 against 3 of 7920) are
+/// one kind, printed with the first case's numbers.
 inline void print_case_warnings(const std::vector<std::vector<std::string>>& per_case) {
+  auto kind = [](const std::string& w) {
+    std::string k;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const bool num = (w[i] >= '0' && w[i] <= '9') || (w[i] == '.' && i + 1 < w.size() && w[i + 1] >= '0' && w[i + 1] <= '9');
+      if (!num) k += w[i];
+      else if (k.empty() || k.back() != '#') k += '#';
+    }
+    return k;
+  };
   std::map<std::string, int> count;
+  std::map<std::string, std::string> first;
+  std::map<std::string, bool> varies;
   std::vector<std::string> order;
-  for (const auto& ws : per_case)
-    for (const auto& w : ws)
-      if (count[w]++ == 0) order.push_back(w);
-  for (const auto& w : order)
-    std::cerr << fmt::format("stallflutter: warning ({} case{}): {}\n", count[w], count[w] == 1 ? "" : "s", w);
+  for (const auto& ws : per_case) {
+    std::vector<std::string> seen;  // a case counts once per kind (a run of several passes warns per pass)
+    for (const auto& w : ws) {
+      const std::string k = kind(w);
+      if (std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
+      seen.push_back(k);
+      if (count[k]++ == 0) {
+        order.push_back(k);
+        first[k] = w;
+      } else if (w != first[k]) {
+        varies[k] = true;
+      }
+    }
+  }
+  for (const auto& k : order)
+    std::cerr << fmt::format("stallflutter: warning ({} case{}{}): {}\n", count[k], count[k] == 1 ? "" : "s",
+                             varies[k] ? ", numbers of the first; each case's summary.json has its own" : "", first[k]);
 }
 
 /// The first `most` failed cases, "  <id>: <message>", for the error that ends a sweep or study.

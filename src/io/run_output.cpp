@@ -1,5 +1,6 @@
 #include "io/run_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iterator>
@@ -167,7 +168,6 @@ nlohmann::json run_summary_json(const RotorModel& m, const rotor::RunSummary& ru
   j["iterations_per_step"] = run.steps > 0 ? static_cast<double>(run.iterations) / run.steps : 0.0;
   j["force_evaluations_per_step"] = run.steps > 0 ? static_cast<double>(run.force_evaluations) / run.steps : 0.0;
   j["b_lagged_steps"] = run.b_lagged_steps;
-  j["warnings"] = run.warnings;
   if (r.stationary_window > 0) {
     auto band = [](const rotor::Band& b) { return nlohmann::json{{"mean", b.mean}, {"min", b.min}, {"max", b.max}}; };
     j["stationary"] = {{"revolutions", r.stationary_window},
@@ -215,7 +215,12 @@ nlohmann::json run_summary_json(const RotorModel& m, const rotor::RunSummary& ru
   j["shaft_angle_deg"] = run.inputs.shaft_angle / deg;
   j["mu"] = run.inputs.mu;
   j["torsion1_per_rev"] = m.modes.torsion.empty() ? 0.0 : m.modes.torsion.front().per_rev;
-  j["warnings"] = plausibility_warnings(m.config);  // implausible settings (io/plausibility.hpp)
+  // Implausible settings (io/plausibility.hpp), then the run's own (non-convergence, steps at
+  // the iteration limit, lagged B).
+  std::vector<std::string> warnings = plausibility_warnings(m.config);
+  for (const auto& w : run.warnings)
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  j["warnings"] = warnings;
   add_rotor_summary(j, m, run, r, work_in);
   if (m.config.outputs.imperial) {
     add_imperial_figures(j);

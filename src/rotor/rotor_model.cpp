@@ -23,7 +23,8 @@ void check_options(const RotorConfig& c) {
   if (!(s.dpsi > 0 && s.dpsi <= 10 * units::deg)) bad("solution.dpsi_deg", s.dpsi / units::deg, "0 < dpsi <= 10 deg");
   if (s.max_revolutions < 1 || s.max_revolutions > 10000) bad("solution.max_revolutions", s.max_revolutions, "1 to 10000");
   if (s.min_revolutions < 1 || s.min_revolutions > s.max_revolutions)
-    bad("solution.min_revolutions", s.min_revolutions, "1 to solution.max_revolutions");
+    bad("solution.min_revolutions", s.min_revolutions,
+        fmt::format("1 to solution.max_revolutions ({})", s.max_revolutions));
   if (!(s.tolerance > 0)) bad("solution.tolerance", s.tolerance, "a tolerance > 0");
   if (s.max_iterations < 1 || s.max_iterations > 100) bad("solution.max_iterations", s.max_iterations, "1 to 100");
   if (!(s.structural_damping >= 0 && s.structural_damping < 1))

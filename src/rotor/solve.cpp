@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "inflow/anderson.hpp"
 #include "inflow/pitt_peters.hpp"
 #include "core/error.hpp"
@@ -195,9 +197,9 @@ SteadyInflow peters_he_model(const RotorModel& model, const RotorInputs& in, std
 }
 }  // namespace
 
-RunSummary solve_rotor(const RotorModel& model, RotorData& data,
-                       const std::function<void(const RevolutionMetrics&)>& progress, const RunLimits* limits) {
-  if (data.q.size() != model.n_dof) initialize(model, data);
+namespace {
+RunSummary solve_passes(const RotorModel& model, RotorData& data,
+                        const std::function<void(const RevolutionMetrics&)>& progress, const RunLimits* limits) {
   const auto& inf = model.config.inflow;
   switch (inf.variable) {
     case VariableInflow::None:
@@ -239,6 +241,31 @@ RunSummary solve_rotor(const RotorModel& model, RotorData& data,
       return solve_free_wake(model, data, progress);
   }
   return run_to_periodic(model, data, progress, limits);
+}
+
+/// The deck key that lets a run stopped for `stop_reason` go further.
+std::string limit_key(const RotorModel& model, const std::string& stop_reason) {
+  const auto& c = model.config;
+  if (stop_reason == "revolution limit") return fmt::format("solution.max_revolutions ({})", c.solution.max_revolutions);
+  if (stop_reason == "inflow pass limit")
+    return c.inflow.variable == VariableInflow::FreeWake ? fmt::format("inflow.free_wake_passes ({})", c.inflow.free_wake_passes)
+                                                         : fmt::format("inflow.max_passes ({})", c.inflow.max_passes);
+  return "solution.max_iterations (or a smaller solution.dpsi_deg)";  // the step iteration
+}
+}  // namespace
+
+RunSummary solve_rotor(const RotorModel& model, RotorData& data,
+                       const std::function<void(const RevolutionMetrics&)>& progress, const RunLimits* limits) {
+  if (data.q.size() != model.n_dof) initialize(model, data);
+  RunSummary run = solve_passes(model, data, progress, limits);
+  // A run on the deck's own limits that stops unconverged says so where the user looks (stderr,
+  // summary.json "warnings"), not only in its termination field. Callers that set their own
+  // limits (trim's evaluations) judge convergence themselves.
+  if (!run.converged && !limits)
+    run.warnings.push_back(fmt::format("not converged ({}): the outputs are the last revolution's, marked termination "
+                                       "= not_converged; raise {}",
+                                       run.stop_reason, limit_key(model, run.stop_reason)));
+  return run;
 }
 
 }  // namespace stallflutter::rotor

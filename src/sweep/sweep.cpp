@@ -397,6 +397,7 @@ CaseOutcome run_case(const SweepSpec& spec, const SweepCase& c, const std::strin
           const rotor::RunMetrics met = rotor::compute_metrics(*model, run);
           io::write_run_outputs(tmp, *model, run, met);
           o.status = "ok";
+          o.warnings.insert(o.warnings.end(), run.warnings.begin(), run.warnings.end());  // e.g. not converged
         }
       } catch (const FileError& e) {
         // A file of the case's own input (deck, table) is a case failure; a file of its

@@ -252,8 +252,11 @@ TEST(Reproducer, D11_PlausibilityWarningsPrintedAndRecorded) {
   EXPECT_NE(r.err.find("stallflutter: warning: rotor.lag_damper = 0"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(slurp(d / "out/summary.json"));
   ASSERT_TRUE(s["warnings"].is_array());
-  ASSERT_EQ(s["warnings"].size(), 1u) << s["warnings"].dump();
+  ASSERT_GE(s["warnings"].size(), 2u) << s["warnings"].dump();
   EXPECT_NE(s["warnings"][0].get<std::string>().find("lag_damper"), std::string::npos);
+  // Two revolutions do not converge: the run's own warning follows the deck's, on stderr too.
+  EXPECT_NE(s["warnings"].dump().find("not converged (revolution limit)"), std::string::npos) << s["warnings"].dump();
+  EXPECT_NE(r.err.find("not converged (revolution limit)"), std::string::npos) << r.err;
   // Imperial magnitudes under units: SI.
   const auto cfg = io::load_rotor_deck(kRef, {"units=SI"});
   std::string all;
@@ -321,7 +324,7 @@ TEST(Reproducer, StudyProgressOnlyOnATerminal) {
                        "overrides: [solution.max_revolutions=2, solution.min_revolutions=2]\n");
   const auto r = run_cli(kCli, {"study", "st.yaml", "-o", "out", "-j", "2"}, d);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err.find("cases"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("/4 cases"), std::string::npos) << r.err;  // a progress line ("0/4 cases"); warnings may count cases
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("4 cases, 0 failed"), std::string::npos) << r.out;
 }
