@@ -50,6 +50,11 @@ void add_manoeuvre(CLI::App& app) {
     o.revolutions_to_periodic = start_revs;
     if (inflow_model == "pitt-peters") o.inflow = manoeuvre::ManoeuvreInflow::PittPeters;
     const auto r = manoeuvre::run_manoeuvre(*model, mh, o);
+    if (!r.start.converged)  // the manoeuvre then begins from a state still settling
+      app::print_warnings({fmt::format("the periodic start at the motion's first state did not converge in {} "
+                                       "revolutions ({}): the manoeuvre begins from its last revolution (raise "
+                                       "--start-revolutions; manoeuvre_summary.json has start_converged = false)",
+                                       r.start.revolutions, r.start.stop_reason)});
     io::write_folder_atomic(dir, io::run_output_name,
                             [&](const std::string& tmp) { manoeuvre::write_manoeuvre_outputs(tmp, *model, r); });
     double peak = 0;

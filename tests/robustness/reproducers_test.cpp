@@ -317,6 +317,20 @@ TEST(Reproducer, RunFolderReplacedWholeAndNamedAfterTheCase) {
   EXPECT_TRUE(fs::exists(d / "out/deck__theta75_deg=12.2__max_revolutions=2__min_revolutions=2/summary.json"));
 }
 
+// A manoeuvre whose periodic start stops at its revolution limit says so: it begins from a
+// state still settling (2 start revolutions cannot converge from the quasi-static start).
+TEST(Reproducer, ManoeuvreUnsettledStartWarns) {
+  const fs::path d = fresh("manstart");
+  write(d / "deck.yaml", slurp(kRef));
+  write(d / "m.csv", "time_s,airspeed_kt,theta75_deg\n0,120,14.2\n0.2,121,14.2\n");
+  const auto r = run_cli(kCli, {"manoeuvre", "deck.yaml", "--motion", "m.csv", "-o", "out", "--start-revolutions", "2",
+                                "--set", "solution.min_revolutions=2"}, d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("the periodic start at the motion's first state did not converge"), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(slurp(d / "out/manoeuvre_summary.json"));
+  EXPECT_FALSE(s["start_converged"].get<bool>());
+}
+
 // Issue 15 §4: no progress bar into redirected output (the study's "0/2 cases" lines).
 TEST(Reproducer, StudyProgressOnlyOnATerminal) {
   const fs::path d = fresh("progress");
