@@ -15,8 +15,10 @@ void LoopSpec::validate() const {
   require_finite(alpha_amp, "--alpha-amp");
   require_finite(k, "--k");
   if (!(mach >= 0.0 && mach < 1.0)) throw InputError("--mach", fmt::format("{}", mach), "a Mach number in [0, 1)");
-  if (!(alpha_amp >= 0.0 && alpha_amp < units::pi / 2))
-    throw InputError("--alpha-amp", fmt::format("{} deg", units::to_deg(alpha_amp)), "an amplitude in [0, 90) deg");
+  // alpha_bar > 0: the damping parameter is the cycle's work over pi alpha_bar^2 (loops.hpp), undefined
+  // at zero amplitude (a steady point is `airfoil coeffs`).
+  if (!(alpha_amp > 0.0 && alpha_amp < units::pi / 2))
+    throw InputError("--alpha-amp", fmt::format("{} deg", units::to_deg(alpha_amp)), "an amplitude in (0, 90) deg");
   if (!(std::abs(alpha_mean) < units::pi))
     throw InputError("--alpha-mean", fmt::format("{} deg", units::to_deg(alpha_mean)), "a mean angle in (-180, 180) deg");
   if (!(k > 0.0 && k <= 5.0)) throw InputError("--k", fmt::format("{}", k), "a reduced frequency in (0, 5]");

@@ -17,7 +17,7 @@ namespace stallflutter::airfoil {
 struct LoopSpec {
   double mach = 0.3;             ///< free-stream Mach number
   double alpha_mean = 0.0;       ///< alpha_M, rad
-  double alpha_amp = 0.0;        ///< alpha_bar, rad (>= 0)
+  double alpha_amp = 0.0;        ///< alpha_bar, rad (> 0)
   double k = 0.1;                ///< reduced frequency c omega / 2U (> 0)
   int cycles = 3;                ///< cycles run (stateful models); the last one is returned
   int points = 360;              ///< points per cycle (phases 0, 360/points, ... deg)

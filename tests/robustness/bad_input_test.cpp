@@ -502,6 +502,8 @@ std::vector<BadInput> table() {
   add({"loop_cycles_zero", {}, loop({"--cycles", "0"}), 2, {"--cycles", "'0'"}});
   add({"loop_chord_negative", {}, loop({"--chord", "-1"}), 2, {"--chord", "'-1'"}});
   add({"loop_amp_100", {}, loop({"--alpha-amp", "100"}), 2, {"--alpha-amp"}});
+  // Zero amplitude: the damping parameter (work over pi alpha_bar^2) is undefined, not 0.
+  add({"loop_amp_zero", {}, loop({"--alpha-amp", "0"}), 2, {"--alpha-amp", "(0, 90) deg"}});
   add({"loop_output_is_a_folder", {{"o", "", 0, true}}, loop({"-o", "o"}), 2, {"o"}});
   auto dmap = [&](std::vector<std::string> extra) {
     return with({"airfoil", "damping-map", "--model", "steady", "--points", "36"}, extra);
@@ -517,6 +519,7 @@ std::vector<BadInput> table() {
        {"--points x --cycles", "1e9"}});
   add({"dmap_k_out_of_range", {}, dmap({"--k", "0.1,9"}), 2, {"--k", "'9'"}});
   add({"dmap_mach_range", {}, dmap({"--mach", "0.3,1.5"}), 2, {"--mach", "1.5"}});
+  add({"dmap_amp_zero", {}, dmap({"--alpha-amp", "0"}), 2, {"--alpha-amp", "(0, 90) deg"}});
   add({"airfoil_c81_directory", {{"t", "", 0, true}}, coeffs({"--mach", "0.3", "--alpha", "5", "--c81", "t"}), 2,
        {"t", "directory"}});
 
