@@ -120,6 +120,7 @@ void add_sweep(CLI::App& app) {
     }
     int failures = 0;
     std::vector<std::pair<std::string, std::string>> failed;
+    std::vector<std::vector<std::string>> case_warnings;  // rank 0: each case's, from its case.json
 #ifdef STALLFLUTTER_HAVE_MPI
     if (mpi) {
       // Also the barrier. Non-blocking and polled with sleeps: a blocking collective would spin
@@ -136,7 +137,7 @@ void add_sweep(CLI::App& app) {
 #endif
     if (!error && o.rank == 0) {
       try {
-        failures = sweep::write_aggregate(spec, out, &failed);
+        failures = sweep::write_aggregate(spec, out, &failed, &case_warnings);
       } catch (...) {
         error = std::current_exception();
       }
@@ -145,9 +146,9 @@ void add_sweep(CLI::App& app) {
     if (mpi) MPI_Finalize();
 #endif
     if (error) std::rethrow_exception(error);
-    std::vector<std::vector<std::string>> warnings;
-    for (const auto& oc : rep.outcomes) warnings.push_back(oc.warnings);
-    app::print_case_warnings(warnings);
+    // Rank 0 reports every case's warnings from the case folders (under MPI the other ranks'
+    // cases too, so that each kind is printed once with its full count); the other ranks none.
+    app::print_case_warnings(case_warnings);
     if (!quiet) {
       if (rep.rerun > 0)
         std::cerr << fmt::format("sweep: {} finished case(s) rerun: their specification (deck, set, overrides or "

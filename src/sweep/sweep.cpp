@@ -539,7 +539,8 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
 }
 
 int write_aggregate(const SweepSpec& spec, const std::string& dir,
-                    std::vector<std::pair<std::string, std::string>>* not_ok_list) {
+                    std::vector<std::pair<std::string, std::string>>* not_ok_list,
+                    std::vector<std::vector<std::string>>* warnings) {
   struct Row {
     std::string status, message;
     json summary, trim;
@@ -554,6 +555,13 @@ int write_aggregate(const SweepSpec& spec, const std::string& dir,
     if (cj.is_object()) {
       r.status = cj.value("status", "error");
       r.message = cj.value("message", "");
+      if (warnings) {
+        std::vector<std::string> w;
+        if (cj.contains("warnings") && cj["warnings"].is_array())
+          for (const auto& x : cj["warnings"])
+            if (x.is_string()) w.push_back(x.get<std::string>());
+        warnings->push_back(std::move(w));
+      }
     } else {
       r.status = "missing";
       r.message = "no case folder";

@@ -40,6 +40,7 @@ def test_mpi_aggregate_identical_to_threads(tmp_path):
     threads, ranks = tmp_path / "threads", tmp_path / "mpi"
     p = run(CLI, "sweep", sw, "-o", str(threads), "-j", "2", "-q")
     assert p.returncode == 0, p.stderr
+    thread_warnings = [ln for ln in p.stderr.splitlines() if ln.startswith("stallflutter: warning")]
     p = run(mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", CLI, "sweep", sw, "-o", str(ranks))
     assert p.returncode == 0, p.stdout + p.stderr
     if "built without MPI" in p.stderr:
@@ -47,6 +48,11 @@ def test_mpi_aggregate_identical_to_threads(tmp_path):
     assert "(2 ranks)" in p.stderr, p.stderr  # both ranks took part
     assert (threads / "sweep.csv").read_bytes() == (ranks / "sweep.csv").read_bytes()
     assert len(rows(ranks / "sweep.csv")) == 6
+    # The case warnings once, with every rank's cases counted (rank 0 reads the case folders):
+    # the same lines as with threads; 2 revolutions leave all 6 cases unconverged.
+    mpi_warnings = [ln for ln in p.stderr.splitlines() if ln.startswith("stallflutter: warning")]
+    assert mpi_warnings == thread_warnings, p.stderr
+    assert any(ln.startswith("stallflutter: warning (6 cases): not converged") for ln in mpi_warnings), p.stderr
 
 
 def test_mpi_ranks_draw_cases_from_one_queue(tmp_path):
