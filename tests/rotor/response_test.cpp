@@ -240,48 +240,48 @@ TEST(BladeResponse, DeflectionAndForceSummationRootMomentsAgree) {
   EXPECT_LT(compute_metrics(*m, run).fs_vs_deflection, 0.05);
 }
 
-TEST(BladeResponse, NonPhysicalStatesStopTheRun) {
-  // Supersonic tip: speed of sound lowered below the advancing-tip speed.
-  auto cfg = reference({"flight.speed_of_sound=700"});
-  const auto m = build_rotor_model(cfg);
+namespace {
+// The message of the NonPhysicalError that stops a run of the Reference Blade with `sets`
+// (empty, with a test failure, when the run does not throw one).
+std::string non_physical_message(const std::vector<std::string>& sets) {
+  const auto m = build_rotor_model(reference(sets));
   RotorData d;
   try {
     solve_rotor(*m, d);
-    FAIL() << "expected a NonPhysicalError";
   } catch (const NonPhysicalError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("Mach"), std::string::npos) << what;
-    // The location is the azimuth where the section went supersonic: on the advancing side
-    // (u_T = Omega r + V sin psi, psi = 0 downstream), here in the quasi-static start's mean-load
-    // pass over 24 azimuths -- not the last committed azimuth (0 before the first step).
-    const auto at = what.find("psi = ");
-    ASSERT_NE(at, std::string::npos) << what;
-    const double psi_deg = std::stod(what.substr(at + 6));
-    EXPECT_GT(psi_deg, 0.0) << what;
-    EXPECT_LT(psi_deg, 180.0) << what;
-    EXPECT_NE(what.find("quasi-static start"), std::string::npos) << what;
+    return e.what();
   }
+  ADD_FAILURE() << "expected a NonPhysicalError";
+  return {};
+}
+}  // namespace
+
+TEST(BladeResponse, NonPhysicalStatesStopTheRun) {
+  // Supersonic tip: speed of sound lowered below the advancing-tip speed.
+  const std::string what = non_physical_message({"flight.speed_of_sound=700"});
+  EXPECT_NE(what.find("Mach"), std::string::npos) << what;
+  // The location is the azimuth where the section went supersonic: on the advancing side
+  // (u_T = Omega r + V sin psi, psi = 0 downstream), here in the quasi-static start's mean-load
+  // pass over 24 azimuths -- not the last committed azimuth (0 before the first step).
+  const auto at = what.find("psi = ");
+  ASSERT_NE(at, std::string::npos) << what;
+  const double psi_deg = std::stod(what.substr(at + 6));
+  EXPECT_GT(psi_deg, 0.0) << what;
+  EXPECT_LT(psi_deg, 180.0) << what;
+  EXPECT_NE(what.find("quasi-static start"), std::string::npos) << what;
 }
 
 TEST(BladeResponse, StartupDivergenceNamesTheModeAndItsDeflection) {
   // A control system with almost no stiffness (1 ft lb/rad against ~5e4): the mean pitching
   // moments twist the blade beyond 1 rad in the start-up equilibrium. The error names the torsion
   // mode, the cause and the failed mean tip twist itself (beyond the 1 rad limit), not a 0.
-  auto cfg = reference({"rotor.control_stiffness=1"});
-  const auto m = build_rotor_model(cfg);
-  RotorData d;
-  try {
-    solve_rotor(*m, d);
-    FAIL() << "expected a NonPhysicalError";
-  } catch (const NonPhysicalError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("mean tip twist of mode torsion"), std::string::npos) << what;
-    EXPECT_NE(what.find("torsional divergence"), std::string::npos) << what;
-    const auto at = what.find(") = ");
-    ASSERT_NE(at, std::string::npos) << what;
-    const double value = std::stod(what.substr(at + 4));
-    EXPECT_TRUE(!std::isfinite(value) || std::abs(value) > 1.0) << what;
-  }
+  const std::string what = non_physical_message({"rotor.control_stiffness=1"});
+  EXPECT_NE(what.find("mean tip twist of mode torsion"), std::string::npos) << what;
+  EXPECT_NE(what.find("torsional divergence"), std::string::npos) << what;
+  const auto at = what.find(") = ");
+  ASSERT_NE(at, std::string::npos) << what;
+  const double value = std::stod(what.substr(at + 4));
+  EXPECT_TRUE(!std::isfinite(value) || std::abs(value) > 1.0) << what;
 }
 
 TEST(BladeResponse, ReportStudyTrends) {
