@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "airfoil/uac_tables.hpp"
 #include "core/units.hpp"
 
 namespace stallflutter::io {
@@ -37,6 +38,24 @@ std::vector<std::string> plausibility_warnings(const rotor::RotorConfig& c) {
   if (const double m_at = tip * (1.0 + mu) / a; m_at >= 0.92)
     w.push_back(fmt::format("advancing-tip Mach number (1 + mu) Omega R / a = {:.3f}: transonic tip, outside the "
                             "section data (a section at M >= 1 stops the run)", m_at));
+  // The UAC tables' Mach scaling (Table IV, or an airfoil's own) is held at its last row beyond
+  // it: say so when the advancing tip of a UAC airfoil's span goes past it (below the transonic
+  // warning above, which covers every model).
+  {
+    auto uac_beyond = [&](const airfoil::AirfoilConfig& af, double r_end_R, const std::string& name) {
+      if (af.model != "uac") return;
+      const auto& mach = (af.unsteady ? *af.unsteady : airfoil::uac_data()).scaling.mach;
+      const double m_end = (r_end_R + mu) * tip / a;  // the airfoil's outboard end on the advancing side
+      if (!mach.empty() && m_end > mach.back() && m_end < 0.92)
+        w.push_back(fmt::format("{}UAC section Mach number up to {:.3f} on the advancing side, beyond the unsteady "
+                                "tables' Mach scaling (last row M = {:.2f}), which is held there",
+                                name.empty() ? "" : "airfoil '" + name + "': ", m_end, mach.back()));
+    };
+    if (c.aero.airfoils.empty())
+      uac_beyond(c.aero.airfoil, 1.0, "");
+    else
+      for (const auto& sa : c.aero.airfoils) uac_beyond(sa.airfoil, sa.r_end_R, sa.name);
+  }
   if (c.inflow.model == rotor::InflowModel::Prescribed &&
       (c.inflow.lambda_prescribed < -0.1 || c.inflow.lambda_prescribed > 0.25))
     w.push_back(fmt::format("inflow.lambda = {:.3g}: a total inflow ratio outside -0.1..0.25 (negative is flow up "

@@ -30,6 +30,10 @@ TEST(Plausibility, EachImplausibleSettingIsNamed) {
   };
   const std::vector<Case> cases{
       {{"flight.mu=0.7"}, "flight.mu = 0.7"},
+      // The Reference Blade's tip Mach 0.593 at mu = 0.45: 0.860 on the advancing side, past Table
+      // IV's last row (0.85) and below the transonic warning.
+      {{"flight.mu=0.45"}, "UAC section Mach number up to 0.860 on the advancing side, beyond the unsteady tables' "
+                           "Mach scaling (last row M = 0.85)"},
       // Hover with a tip Mach number of 0.99 (1105 ft/s at the deck's 1116.45 ft/s).
       {{"flight.mu=0", "rotor.tip_speed=1105"}, "advancing-tip Mach number (1 + mu) Omega R / a = 0.990"},
       {{"rotor.tip_speed=1"}, "rotor tip speed Omega R = 0.3048 m/s"},
@@ -50,7 +54,7 @@ TEST(Plausibility, EachImplausibleSettingIsNamed) {
   }
 }
 
-TEST(Plausibility, ShippedDecksWarnOnlyOfTheMissingLagDamper) {
+TEST(Plausibility, ShippedDecksWarnOnlyOfTheMissingLagDamperAndTheS61FMach) {
   for (const auto& e : std::filesystem::directory_iterator(kSrc + "/examples"))
     for (const auto& f : std::filesystem::directory_iterator(e.path())) {
       if (f.path().extension() != ".yaml") continue;
@@ -58,8 +62,12 @@ TEST(Plausibility, ShippedDecksWarnOnlyOfTheMissingLagDamper) {
       if (text.find("study") != std::string::npos || text.find("sensitivity") != std::string::npos ||
           text.find("onset_map") != std::string::npos || text.find("s61f_blade") != std::string::npos)
         continue;  // study and sweep files, and the blade-only S-61F deck
+      // The S-61F flight-test cases (mu 0.47) also reach M 0.87 with the UAC tables.
+      const bool s61f = text.find("s61f_case") != std::string::npos;
       for (const auto& w : io::plausibility_warnings(io::load_rotor_deck(text)))
-        EXPECT_EQ(w.rfind("rotor.lag_damper = 0", 0), 0u) << f.path() << ": " << w;
+        EXPECT_TRUE(w.rfind("rotor.lag_damper = 0", 0) == 0 ||
+                    (s61f && w.rfind("UAC section Mach number up to 0.87", 0) == 0))
+            << f.path() << ": " << w;
     }
 }
 
