@@ -18,6 +18,7 @@
 #include "airfoil/factory.hpp"
 #include "airfoil/loops.hpp"
 #include "airfoil/model_options.hpp"
+#include "airfoil/uac_tables.hpp"
 #include "airfoil/validation.hpp"
 #include "io/yaml_section.hpp"
 #include "command_registry.hpp"
@@ -78,6 +79,15 @@ struct AeroArgs {
     for (const auto& a : settings) apply_model_setting(cfg, a, "--set");
     validate_airfoil_config(cfg, "");
     return cfg;
+  }
+  // UAC beyond its Mach scaling's last row (Table IV, 0.85) holds that row: said on stderr, as
+  // a deck's plausibility warnings say it for a rotor.
+  void warn_mach(double mach) const {
+    const auto& rows = uac_data().scaling.mach;
+    if (model == "uac" && !rows.empty() && mach > rows.back())
+      std::cerr << fmt::format("stallflutter: warning: --mach {:g}: beyond the UAC tables' Mach scaling (last row M "
+                               "= {:.2f}), which is held there\n",
+                               mach, rows.back());
   }
 };
 
@@ -156,6 +166,7 @@ void add_coeffs(CLI::App* airfoil) {
     if (!(std::abs(B) <= 1))
       throw InputError("--B", fmt::format("{}", B), "|B| <= 1 ((c / 2U)^2 alpha_ddot; rotor sections stay below 0.01)");
     auto model = make_section_model(aero.config(), "--model");
+    aero.warn_mach(mach);
     const SectionInput in = input_from_parameters(mach, alpha * deg, A, B, chord);
     const SectionCoeffs co = settled_coefficients(*model, in);
     nlohmann::json j = coeffs_json(co);
@@ -189,6 +200,7 @@ void add_loop(CLI::App* airfoil) {
     spec.alpha_mean = am * deg;
     spec.alpha_amp = aa * deg;
     spec.validate();
+    aero.warn_mach(spec.mach);
     Loop loop;
     std::string name = aero.model;
     if (aero.model == "theory") {
@@ -253,6 +265,7 @@ void add_damping_map(CLI::App* airfoil) {
     }
     std::shared_ptr<const SectionModel> model;
     if (aero.model != "theory") model = make_section_model(aero.config(), "--model");
+    aero.warn_mach(*std::max_element(vM.begin(), vM.end()));
     std::string csv = "mach,alpha_mean_deg,k,alpha_amp_deg,damping\n";
     for (double M : vM)
       for (double am : vm)

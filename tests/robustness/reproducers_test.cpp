@@ -331,6 +331,19 @@ TEST(Reproducer, ManoeuvreUnsettledStartWarns) {
   EXPECT_FALSE(s["start_converged"].get<bool>());
 }
 
+// The UAC tables beyond their Mach scaling's last row (0.85) hold it: the airfoil commands say so.
+TEST(Reproducer, AirfoilUacBeyondTableIvWarns) {
+  const fs::path d = fresh("uacmach");
+  const auto hi = run_cli(kCli, {"airfoil", "coeffs", "--model", "uac", "--mach", "0.9", "--alpha", "5"}, d);
+  ASSERT_EQ(hi.code, 0) << hi.err;
+  EXPECT_NE(hi.err.find("warning: --mach 0.9: beyond the UAC tables' Mach scaling (last row M = 0.85)"),
+            std::string::npos)
+      << hi.err;
+  const auto in = run_cli(kCli, {"airfoil", "coeffs", "--model", "uac", "--mach", "0.8", "--alpha", "5"}, d);
+  ASSERT_EQ(in.code, 0) << in.err;
+  EXPECT_EQ(in.err.find("warning"), std::string::npos) << in.err;
+}
+
 // Issue 15 §4: no progress bar into redirected output (the study's "0/2 cases" lines).
 TEST(Reproducer, StudyProgressOnlyOnATerminal) {
   const fs::path d = fresh("progress");
