@@ -1325,13 +1325,6 @@ RunSummary run_to_periodic(const RotorModel& m, RotorData& d,
   sum.iterations = d.diag.iterations_total - it0;
   sum.force_evaluations = d.diag.force_evaluations - ev0;
   const double frac = sum.steps > 0 ? static_cast<double>(sum.steps_at_iteration_limit) / sum.steps : 0.0;
-  if (sum.steps_at_iteration_limit > 0)
-    sum.warnings.push_back(fmt::format("{} of {} steps ({:.2f} %) ended at the iteration limit ({} iterations)",
-                                       sum.steps_at_iteration_limit, sum.steps, 100 * frac, sol.max_iterations));
-  if (sum.b_lagged_steps > 0)
-    sum.warnings.push_back(fmt::format("{} of {} steps used the previous step's B (the tables' B-slope would leave no "
-                                       "pitch inertia)",
-                                       sum.b_lagged_steps, sum.steps));
   switch (sum.termination) {
     case Termination::Converged: sum.stop_reason = "converged"; break;
     case Termination::Stationary:

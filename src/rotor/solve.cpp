@@ -258,6 +258,16 @@ RunSummary solve_rotor(const RotorModel& model, RotorData& data,
                        const std::function<void(const RevolutionMetrics&)>& progress, const RunLimits* limits) {
   if (data.q.size() != model.n_dof) initialize(model, data);
   RunSummary run = solve_passes(model, data, progress, limits);
+  // The step counts over every pass of the solve (a variable-inflow solve runs several), once.
+  if (run.steps_at_iteration_limit > 0)
+    run.warnings.push_back(fmt::format("{} of {} steps ({:.2f} %) ended at the iteration limit ({} iterations)",
+                                       run.steps_at_iteration_limit, run.steps,
+                                       100.0 * run.steps_at_iteration_limit / std::max(run.steps, 1L),
+                                       model.config.solution.max_iterations));
+  if (run.b_lagged_steps > 0)
+    run.warnings.push_back(fmt::format("{} of {} steps used the previous step's B (the tables' B-slope would leave no "
+                                       "pitch inertia)",
+                                       run.b_lagged_steps, run.steps));
   // A run on the deck's own limits that stops unconverged says so where the user looks (stderr,
   // summary.json "warnings"), not only in its termination field. Callers that set their own
   // limits (trim's evaluations) judge convergence themselves.
