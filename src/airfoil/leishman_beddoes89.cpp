@@ -313,10 +313,13 @@ SectionCoeffs LeishmanBeddoes89::output(const SectionInput& in, std::span<const 
   o.cn = cnf + s[kCnI] + cnv;                                   // LB89 Eq. 24
   o.cm = m.cm0 + cp_of_f(m, fpp, ae >= 0.0) * cnf + a.cmq + s[kCmI] - s[kXv] * cnv;  // LB89 Eqs. 19, 23, 25
   // Chord force, LB89 Eq. 20, reduced after leading-edge separation by f''^(D_f (|C_n'| - C_n1))
-  // (LB89 "chord force in stall"); the exponent is capped at 1 (then C_c ~ f''^1.5).
+  // (LB89 "chord force in stall"); the exponent is capped at 1 (then C_c ~ f''^1.5). At the cap
+  // the factor is f'' itself, which pow(f'', 1) returns exactly (its result is exact when
+  // representable), so the library call is made below the cap only.
   const double cnp = s[kCnP] - s[kDp];
   const double excess = cnp >= 0.0 ? cnp - m.cn1_pos : m.cn1_neg - cnp;
-  const double phi = excess > 0.0 && fpp > 0.0 ? std::pow(fpp, std::min(m.Df * excess, 1.0)) : 1.0;
+  const double e = m.Df * excess;
+  const double phi = excess > 0.0 && fpp > 0.0 ? (e >= 1.0 ? fpp : std::pow(fpp, e)) : 1.0;
   // (table1, written out so that the step inlines the lookup)
   const double cc = grid_lookup(&Row::cc_d, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_) +
                     opt_.eta * m.cn_alpha * ae * ae * sf * phi;
@@ -433,7 +436,8 @@ SectionCoeffs LeishmanBeddoes89::step_at(const SectionInput& in, std::span<doubl
   s[kCv] = cv;
   // Vortex centre of pressure aft of c/4 (LB89 Eq. 23) at the present tau_v, held at its
   // trailing-edge value 2 xv_max beyond T_vl.
-  s[kXv] = tau >= m.Tvl ? 2.0 * k.xv_max : xv_quarter_wave(2.0 * k.xv_max, tau * m.ivl);
+  // (No vortex, tau_v = 0: the series' value is +0, taken without its long chain.)
+  s[kXv] = tau >= m.Tvl ? 2.0 * k.xv_max : (tau == 0.0 ? 0.0 : xv_quarter_wave(2.0 * k.xv_max, tau * m.ivl));
 
   s[kAlpha] = alpha;
   s[kAlpha34] = a34;
