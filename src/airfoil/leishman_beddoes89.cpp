@@ -241,7 +241,8 @@ double LeishmanBeddoes89::table1(const std::vector<double> Row::*arr, const Inte
   return grid_lookup(arr, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_);
 }
 
-double LeishmanBeddoes89::cp_of_f(const Interp& m, double f, bool positive) const {
+// (Inlined into the output: the call was a fifth of the output's time in forward flight.)
+[[gnu::always_inline]] inline double LeishmanBeddoes89::cp_of_f(const Interp& m, double f, bool positive) const {
   return cp_between(positive ? m.r0->cp_pos : m.r0->cp_neg, positive ? m.r1->cp_pos : m.r1->cp_neg, m.t, f);
 }
 
