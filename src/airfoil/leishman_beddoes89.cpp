@@ -103,12 +103,13 @@ void LB89Options::validate(const std::string& prefix) const {
                      "handover_end + 10 <= alpha_table <= 90 deg (handover_start/handover_end/alpha_table)");
 }
 
-struct LeishmanBeddoes89::Interp {
+// The constants at one Mach number: the MachScalars interpolated between the rows r0 and r1
+// with weight t of r1 (the stall angles ass_* zero without an onset law), and the rows for
+// the tables.
+struct LeishmanBeddoes89::Interp : MachScalars {
   const Row* r0;
   const Row* r1;
   double t;
-  double cn_alpha, alpha0, cm0, cd0, cn1_pos, cn1_neg, itp, itf, itv, ivl, Df, Tvl;
-  double ass_pos, ass_neg;  // static-table stall angles of the incidence onset law (zero without one)
 };
 
 LeishmanBeddoes89::LeishmanBeddoes89(std::shared_ptr<const C81Table> static_data, LB89Options options,
@@ -222,19 +223,36 @@ LeishmanBeddoes89::OnsetAt LeishmanBeddoes89::onset_at(const Interp& m, double m
   return o;
 }
 
-inline LeishmanBeddoes89::Interp LeishmanBeddoes89::at_mach(double M) const {
+inline void LeishmanBeddoes89::at_mach(double M, Interp& m) const {
   const double u = std::clamp(M, 0.0, opt_.mach_max) * inv_mach_step_;
   auto j = static_cast<std::size_t>(u);
   if (j + 1 >= rows_.size()) j = rows_.size() - 2;
   const double t = std::clamp(u - static_cast<double>(j), 0.0, 1.0);
   const Row& a = rows_[j];
   const Row& b = rows_[j + 1];
-  auto mix = [t](double x, double y) { return x + t * (y - x); };
-  return {&a, &b, t,
-          mix(a.cn_alpha, b.cn_alpha), mix(a.alpha0, b.alpha0), mix(a.cm0, b.cm0), mix(a.cd0, b.cd0),
-          mix(a.cn1_pos, b.cn1_pos), mix(a.cn1_neg, b.cn1_neg), mix(a.itp, b.itp), mix(a.itf, b.itf),
-          mix(a.itv, b.itv), mix(a.ivl, b.ivl), mix(a.Df, b.Df), mix(a.Tvl, b.Tvl),
-          mix(a.ass_pos, b.ass_pos), mix(a.ass_neg, b.ass_neg)};
+  m.r0 = &a;
+  m.r1 = &b;
+  m.t = t;
+  // Every scalar x + t (y - x), two per SSE2 vector (each lane the scalar operations).
+  typedef double v2d __attribute__((vector_size(16)));
+  constexpr std::size_t kPairs = sizeof(MachScalars) / sizeof(v2d);
+  static_assert(sizeof(MachScalars) == kPairs * sizeof(v2d));
+  const auto* x = reinterpret_cast<const char*>(static_cast<const MachScalars*>(&a));
+  const auto* y = reinterpret_cast<const char*>(static_cast<const MachScalars*>(&b));
+  auto* z = reinterpret_cast<char*>(static_cast<MachScalars*>(&m));
+  for (std::size_t p = 0; p < kPairs; ++p) {
+    v2d xv, yv;
+    __builtin_memcpy(&xv, x + p * sizeof(v2d), sizeof(v2d));
+    __builtin_memcpy(&yv, y + p * sizeof(v2d), sizeof(v2d));
+    const v2d zv = xv + t * (yv - xv);
+    __builtin_memcpy(z + p * sizeof(v2d), &zv, sizeof(v2d));
+  }
+}
+
+inline LeishmanBeddoes89::Interp LeishmanBeddoes89::at_mach(double M) const {
+  Interp m;
+  at_mach(M, m);
+  return m;
 }
 
 double LeishmanBeddoes89::table1(const std::vector<double> Row::*arr, const Interp& m, double alpha) const {
@@ -456,7 +474,7 @@ void LeishmanBeddoes89::constants_at(const SectionBatch& in, std::size_t i0, std
   for (std::size_t l = 0; l < nl; ++l) {
     const double M = in.mach[i0 + l];
     if (M >= 0.0 && M < 1.0) {
-      m[l] = at_mach(M);
+      at_mach(M, m[l]);
       if (incidence_) on[l] = onset_at(m[l], M);
     }
   }

@@ -167,13 +167,17 @@ class LeishmanBeddoes89 final : public SectionModel {
   /// First slot of the memo: after kStateSize and, with an onset law, kDAlpha.
   std::size_t memo_offset() const { return incidence_ ? kStateSize + 1 : kStateSize; }
   static constexpr int kCpLevels = 40;
-  struct Row {
-    double cn_alpha, alpha0, cm0, cd0, cn1_pos, cn1_neg;
-    double itp, itf, itv, ivl, Df, Tvl;        // inverses of the time constants; D_f; T_vl
+  // The scalars of a Mach row that at_mach interpolates, contiguous (an even number of
+  // doubles), so that the interpolation runs two at a time.
+  struct MachScalars {
+    double cn_alpha = 0, alpha0 = 0, cm0 = 0, cd0 = 0, cn1_pos = 0, cn1_neg = 0;  // 1/rad, rad, -, -, -, -
+    double itp = 0, itf = 0, itv = 0, ivl = 0, Df = 0, Tvl = 0;  // inverses of the time constants; D_f; T_vl
+    double ass_pos = 0, ass_neg = 0;  // static-table stall angles for the incidence onset law, rad
+  };
+  struct Row : MachScalars {
     std::vector<double> f;                     // static separation point on the alpha grid
     std::vector<double> cc_d;                  // static-table chord-force correction (StaticTable)
     lbstatic::CpTable cp_pos{}, cp_neg{};  // centre of pressure vs f = 0, 0.025, ..., 1
-    double ass_pos = 0, ass_neg = 0;  // static-table stall angles for the incidence onset law, rad
   };
   // The incidence onset law's constants at M = j * kOnsetMachStep (fine enough that the columns
   // of a published table at 0.001 spacing are nodes): alpha_ds0 (rad), 1/r0, 1/T_alpha, alpha_ss
@@ -185,6 +189,7 @@ class LeishmanBeddoes89 final : public SectionModel {
   OnsetAt onset_at(const Interp& m, double mach) const;
   void build_row(Row& row, double mach) const;
   Interp at_mach(double mach) const;
+  void at_mach(double mach, Interp& m) const;  // at_mach(mach) into m
   double table1(const std::vector<double> Row::*arr, const Interp& m, double alpha) const;
   double cp_of_f(const Interp& m, double f, bool positive) const;
   void settle(const SectionInput& in, double alpha, std::span<double> s) const;
