@@ -356,7 +356,7 @@ SectionCoeffs LeishmanBeddoes89::output(const SectionInput& in, std::span<const 
   return o;
 }
 
-lbattached::cache::LagRates LeishmanBeddoes89::lag_rates(const Interp& m, const OnsetAt& on) const {
+inline lbattached::cache::LagRates LeishmanBeddoes89::lag_rates(const Interp& m, const OnsetAt& on) const {
   return {m.itp, incidence_ ? on.ita : 0.0, {m.itf, m.itf * if_shed_, m.itf * if_reattach_}, {m.itv, m.itv * iv_shed_}};
 }
 
@@ -382,7 +382,9 @@ SectionCoeffs LeishmanBeddoes89::step_at(const SectionInput& in, std::span<doubl
   const double M = in.mach;
   const double cu = in.chord / in.U;
   // The onset law's constants at M (sgc only).
-  const OnsetAt on = on_given ? *on_given : (incidence_ ? onset_at(m, M) : OnsetAt{});
+  OnsetAt own{};
+  if (!on_given && incidence_) own = onset_at(m, M);
+  const OnsetAt& on = on_given ? *on_given : own;
   // The quantities of (M, c/U, dt): the semichords ds, 1/dt, the K factors and the fixed-time-
   // constant lag exponentials (T_p(M), sgc's T_alpha(M)), reused from the memo when this
   // section's last step had the same.
