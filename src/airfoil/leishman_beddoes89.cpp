@@ -103,12 +103,13 @@ void LB89Options::validate(const std::string& prefix) const {
                      "handover_end + 10 <= alpha_table <= 90 deg (handover_start/handover_end/alpha_table)");
 }
 
-struct LeishmanBeddoes89::Interp {
+// The constants at one Mach number: the MachScalars interpolated between the rows r0 and r1
+// with weight t of r1 (the stall angles ass_* zero without an onset law), and the rows for
+// the tables.
+struct LeishmanBeddoes89::Interp : MachScalars {
   const Row* r0;
   const Row* r1;
   double t;
-  double cn_alpha, alpha0, cm0, cd0, cn1_pos, cn1_neg, itp, itf, itv, ivl, Df, Tvl;
-  double ass_pos, ass_neg;  // static-table stall angles of the incidence onset law (zero without one)
 };
 
 LeishmanBeddoes89::LeishmanBeddoes89(std::shared_ptr<const C81Table> static_data, LB89Options options,
@@ -222,26 +223,44 @@ LeishmanBeddoes89::OnsetAt LeishmanBeddoes89::onset_at(const Interp& m, double m
   return o;
 }
 
-inline LeishmanBeddoes89::Interp LeishmanBeddoes89::at_mach(double M) const {
+inline void LeishmanBeddoes89::at_mach(double M, Interp& m) const {
   const double u = std::clamp(M, 0.0, opt_.mach_max) * inv_mach_step_;
   auto j = static_cast<std::size_t>(u);
   if (j + 1 >= rows_.size()) j = rows_.size() - 2;
   const double t = std::clamp(u - static_cast<double>(j), 0.0, 1.0);
   const Row& a = rows_[j];
   const Row& b = rows_[j + 1];
-  auto mix = [t](double x, double y) { return x + t * (y - x); };
-  return {&a, &b, t,
-          mix(a.cn_alpha, b.cn_alpha), mix(a.alpha0, b.alpha0), mix(a.cm0, b.cm0), mix(a.cd0, b.cd0),
-          mix(a.cn1_pos, b.cn1_pos), mix(a.cn1_neg, b.cn1_neg), mix(a.itp, b.itp), mix(a.itf, b.itf),
-          mix(a.itv, b.itv), mix(a.ivl, b.ivl), mix(a.Df, b.Df), mix(a.Tvl, b.Tvl),
-          mix(a.ass_pos, b.ass_pos), mix(a.ass_neg, b.ass_neg)};
+  m.r0 = &a;
+  m.r1 = &b;
+  m.t = t;
+  // Every scalar x + t (y - x), two per SSE2 vector (each lane the scalar operations).
+  typedef double v2d __attribute__((vector_size(16)));
+  constexpr std::size_t kPairs = sizeof(MachScalars) / sizeof(v2d);
+  static_assert(sizeof(MachScalars) == kPairs * sizeof(v2d));
+  const auto* x = reinterpret_cast<const char*>(static_cast<const MachScalars*>(&a));
+  const auto* y = reinterpret_cast<const char*>(static_cast<const MachScalars*>(&b));
+  auto* z = reinterpret_cast<char*>(static_cast<MachScalars*>(&m));
+  for (std::size_t p = 0; p < kPairs; ++p) {
+    v2d xv, yv;
+    __builtin_memcpy(&xv, x + p * sizeof(v2d), sizeof(v2d));
+    __builtin_memcpy(&yv, y + p * sizeof(v2d), sizeof(v2d));
+    const v2d zv = xv + t * (yv - xv);
+    __builtin_memcpy(z + p * sizeof(v2d), &zv, sizeof(v2d));
+  }
+}
+
+inline LeishmanBeddoes89::Interp LeishmanBeddoes89::at_mach(double M) const {
+  Interp m;
+  at_mach(M, m);
+  return m;
 }
 
 double LeishmanBeddoes89::table1(const std::vector<double> Row::*arr, const Interp& m, double alpha) const {
   return grid_lookup(arr, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_);
 }
 
-double LeishmanBeddoes89::cp_of_f(const Interp& m, double f, bool positive) const {
+// (Inlined into the output: the call was a fifth of the output's time in forward flight.)
+[[gnu::always_inline]] inline double LeishmanBeddoes89::cp_of_f(const Interp& m, double f, bool positive) const {
   return cp_between(positive ? m.r0->cp_pos : m.r0->cp_neg, positive ? m.r1->cp_pos : m.r1->cp_neg, m.t, f);
 }
 
@@ -313,10 +332,13 @@ SectionCoeffs LeishmanBeddoes89::output(const SectionInput& in, std::span<const 
   o.cn = cnf + s[kCnI] + cnv;                                   // LB89 Eq. 24
   o.cm = m.cm0 + cp_of_f(m, fpp, ae >= 0.0) * cnf + a.cmq + s[kCmI] - s[kXv] * cnv;  // LB89 Eqs. 19, 23, 25
   // Chord force, LB89 Eq. 20, reduced after leading-edge separation by f''^(D_f (|C_n'| - C_n1))
-  // (LB89 "chord force in stall"); the exponent is capped at 1 (then C_c ~ f''^1.5).
+  // (LB89 "chord force in stall"); the exponent is capped at 1 (then C_c ~ f''^1.5). At the cap
+  // the factor is f'' itself, which pow(f'', 1) returns exactly (its result is exact when
+  // representable), so the library call is made below the cap only.
   const double cnp = s[kCnP] - s[kDp];
   const double excess = cnp >= 0.0 ? cnp - m.cn1_pos : m.cn1_neg - cnp;
-  const double phi = excess > 0.0 && fpp > 0.0 ? std::pow(fpp, std::min(m.Df * excess, 1.0)) : 1.0;
+  const double e = m.Df * excess;
+  const double phi = excess > 0.0 && fpp > 0.0 ? (e >= 1.0 ? fpp : std::pow(fpp, e)) : 1.0;
   // (table1, written out so that the step inlines the lookup)
   const double cc = grid_lookup(&Row::cc_d, *m.r0, *m.r1, m.t, alpha, alpha_lo_, inv_alpha_step_, n_alpha_) +
                     opt_.eta * m.cn_alpha * ae * ae * sf * phi;
@@ -334,7 +356,7 @@ SectionCoeffs LeishmanBeddoes89::output(const SectionInput& in, std::span<const 
   return o;
 }
 
-lbattached::cache::LagRates LeishmanBeddoes89::lag_rates(const Interp& m, const OnsetAt& on) const {
+inline lbattached::cache::LagRates LeishmanBeddoes89::lag_rates(const Interp& m, const OnsetAt& on) const {
   return {m.itp, incidence_ ? on.ita : 0.0, {m.itf, m.itf * if_shed_, m.itf * if_reattach_}, {m.itv, m.itv * iv_shed_}};
 }
 
@@ -360,7 +382,9 @@ SectionCoeffs LeishmanBeddoes89::step_at(const SectionInput& in, std::span<doubl
   const double M = in.mach;
   const double cu = in.chord / in.U;
   // The onset law's constants at M (sgc only).
-  const OnsetAt on = on_given ? *on_given : (incidence_ ? onset_at(m, M) : OnsetAt{});
+  OnsetAt own{};
+  if (!on_given && incidence_) own = onset_at(m, M);
+  const OnsetAt& on = on_given ? *on_given : own;
   // The quantities of (M, c/U, dt): the semichords ds, 1/dt, the K factors and the fixed-time-
   // constant lag exponentials (T_p(M), sgc's T_alpha(M)), reused from the memo when this
   // section's last step had the same.
@@ -433,7 +457,8 @@ SectionCoeffs LeishmanBeddoes89::step_at(const SectionInput& in, std::span<doubl
   s[kCv] = cv;
   // Vortex centre of pressure aft of c/4 (LB89 Eq. 23) at the present tau_v, held at its
   // trailing-edge value 2 xv_max beyond T_vl.
-  s[kXv] = tau >= m.Tvl ? 2.0 * k.xv_max : xv_quarter_wave(2.0 * k.xv_max, tau * m.ivl);
+  // (No vortex, tau_v = 0: the series' value is +0, taken without its long chain.)
+  s[kXv] = tau >= m.Tvl ? 2.0 * k.xv_max : (tau == 0.0 ? 0.0 : xv_quarter_wave(2.0 * k.xv_max, tau * m.ivl));
 
   s[kAlpha] = alpha;
   s[kAlpha34] = a34;
@@ -451,7 +476,7 @@ void LeishmanBeddoes89::constants_at(const SectionBatch& in, std::size_t i0, std
   for (std::size_t l = 0; l < nl; ++l) {
     const double M = in.mach[i0 + l];
     if (M >= 0.0 && M < 1.0) {
-      m[l] = at_mach(M);
+      at_mach(M, m[l]);
       if (incidence_) on[l] = onset_at(m[l], M);
     }
   }
