@@ -33,9 +33,12 @@ inline void print_case_warnings(const std::vector<std::vector<std::string>>& per
     }
     return k;
   };
-  std::map<std::string, int> count;
-  std::map<std::string, std::string> first;
-  std::map<std::string, bool> varies;
+  struct Kind {
+    int cases = 0;       // cases that gave it
+    std::string first;   // the first case's text
+    bool varies = false;  // a later case's numbers differ
+  };
+  std::map<std::string, Kind> kinds;
   std::vector<std::string> order;
   for (const auto& ws : per_case) {
     std::vector<std::string> seen;  // a case counts once per kind (a run of several passes warns per pass)
@@ -43,17 +46,20 @@ inline void print_case_warnings(const std::vector<std::vector<std::string>>& per
       const std::string k = kind(w);
       if (std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
       seen.push_back(k);
-      if (count[k]++ == 0) {
+      Kind& e = kinds[k];
+      if (e.cases++ == 0) {
         order.push_back(k);
-        first[k] = w;
-      } else if (w != first[k]) {
-        varies[k] = true;
+        e.first = w;
+      } else if (w != e.first) {
+        e.varies = true;
       }
     }
   }
-  for (const auto& k : order)
-    std::cerr << fmt::format("stallflutter: warning ({} case{}{}): {}\n", count[k], count[k] == 1 ? "" : "s",
-                             varies[k] ? ", numbers of the first; each case's summary.json has its own" : "", first[k]);
+  for (const auto& k : order) {
+    const Kind& e = kinds[k];
+    std::cerr << fmt::format("stallflutter: warning ({} case{}{}): {}\n", e.cases, e.cases == 1 ? "" : "s",
+                             e.varies ? ", numbers of the first; each case's summary.json has its own" : "", e.first);
+  }
 }
 
 /// The first `most` failed cases, "  <id>: <message>", for the error that ends a sweep or study.

@@ -218,8 +218,7 @@ nlohmann::json run_summary_json(const RotorModel& m, const rotor::RunSummary& ru
   // Implausible settings (io/plausibility.hpp), then the run's own (non-convergence, steps at
   // the iteration limit, lagged B).
   std::vector<std::string> warnings = plausibility_warnings(m.config);
-  for (const auto& w : run.warnings)
-    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
   j["warnings"] = warnings;
   add_rotor_summary(j, m, run, r, work_in);
   if (m.config.outputs.imperial) {

@@ -164,10 +164,21 @@ std::vector<Eigen::MatrixXd> foreshortening_integrals(const RotorModel& m, const
   return out;
 }
 
-void put_pair_columns(const Eigen::MatrixXd& G, int row, int c0, Eigen::MatrixXd& out) {
-  int c = c0;
-  for (int a = 0; a < G.rows(); ++a)
-    for (int b = a; b < G.cols(); ++b) out(row, c++) = G(a, b);
+Eigen::MatrixXd foreshortening_pair_columns(const std::vector<Eigen::MatrixXd>& flap,
+                                            const std::vector<Eigen::MatrixXd>& lag) {
+  auto pairs = [](const std::vector<Eigen::MatrixXd>& G) {
+    const Eigen::Index n = G.empty() ? 0 : G.front().rows();
+    return static_cast<int>(n * (n + 1) / 2);
+  };
+  const int np = static_cast<int>(flap.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(np, pairs(flap) + pairs(lag));
+  for (int p = 0; p < np; ++p) {
+    int c = 0;
+    for (const Eigen::MatrixXd* G : {&flap[p], &lag[p]})
+      for (Eigen::Index a = 0; a < G->rows(); ++a)
+        for (Eigen::Index b = a; b < G->cols(); ++b) out(p, c++) = (*G)(a, b);
+  }
+  return out;
 }
 
 std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
@@ -298,20 +309,14 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config) {
   // The same integrals over the lag coordinates (the lag's share of the foreshortening, for the
   // radial kinematics of force summation only). pt_G holds both, one column per pair a <= b
   // (flap pairs first), as force summation sums them.
-  const int nlg = static_cast<int>(m.lag.size());
-  const int pairs_f = nf * (nf + 1) / 2, pairs_l = nlg * (nlg + 1) / 2;
-  m.pt_G.setZero(static_cast<int>(m.points.size()), pairs_f + pairs_l);
   std::vector<double> radii;
   for (const auto& p : m.points) radii.push_back(p.r);
   const std::vector<Eigen::MatrixXd> G_flap = foreshortening_integrals(m, m.flap, radii);
-  const std::vector<Eigen::MatrixXd> G_lag = foreshortening_integrals(m, m.lag, radii);
+  m.pt_G = foreshortening_pair_columns(G_flap, foreshortening_integrals(m, m.lag, radii));
   for (std::size_t pi = 0; pi < m.points.size(); ++pi) {
     const auto& p = m.points[pi];
-    if (nf > 0) put_pair_columns(G_flap[pi], static_cast<int>(pi), 0, m.pt_G);
-    if (nlg > 0) put_pair_columns(G_lag[pi], static_cast<int>(pi), pairs_f, m.pt_G);
-    if (nf > 0)
-      for (std::size_t j = 0; j < m.lag.size(); ++j)
-        m.coriolis[j] += (p.w * 2.0 * p.m * m.omega * p.phi[m.lag[j]]) * G_flap[pi];
+    for (std::size_t j = 0; j < m.lag.size(); ++j)
+      m.coriolis[j] += (p.w * 2.0 * p.m * m.omega * p.phi[m.lag[j]]) * G_flap[pi];
   }
 
   const auto& f = config.flight;

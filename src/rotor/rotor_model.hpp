@@ -333,8 +333,11 @@ std::shared_ptr<const RotorModel> build_rotor_model(const RotorConfig& config);
 std::vector<Eigen::MatrixXd> foreshortening_integrals(const RotorModel& m, const std::vector<int>& family,
                                                       const std::vector<double>& radii);
 
-/// The upper triangle of the symmetric G into row `row` of `out`, pair (a, b), a <= b, in the
-/// order (0,0), (0,1), ..., (1,1), ... from column c0 (the order of blade::foreshortening_factors).
-void put_pair_columns(const Eigen::MatrixXd& G, int row, int c0, Eigen::MatrixXd& out);
+/// The integrals of foreshortening_integrals at each point as a table for the modal sums: one row
+/// per point, one column per pair (a, b), a <= b (G is symmetric), the flap pairs (0,0), (0,1),
+/// ..., (1,1), ... then the lag pairs (the order of blade::foreshortening_factors). `flap` and
+/// `lag` hold one matrix per point (0 x 0 for a family without coordinates).
+Eigen::MatrixXd foreshortening_pair_columns(const std::vector<Eigen::MatrixXd>& flap,
+                                            const std::vector<Eigen::MatrixXd>& lag);
 
 }  // namespace stallflutter::rotor

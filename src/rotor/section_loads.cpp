@@ -99,15 +99,7 @@ SectionLoadPoint::SectionLoadPoint(const RotorModel& m, double r0) : m_(&m), r0_
   ycg_ = mycg_ / mass_.max(1e-300);
   mw_ = w_ * mass_;
   Icg_ = w_ * (I_ - mycg_ * ycg_);
-  const int nfl = static_cast<int>(m.flap.size()), nlg = static_cast<int>(m.lag.size());
-  const int pairs_f = nfl * (nfl + 1) / 2;
-  G_.setZero(np, pairs_f + nlg * (nlg + 1) / 2);
-  const std::vector<MatrixXd> G_flap = foreshortening_integrals(m, m.flap, radii);
-  const std::vector<MatrixXd> G_lag = foreshortening_integrals(m, m.lag, radii);
-  for (int p = 0; p < np; ++p) {
-    if (nfl > 0) put_pair_columns(G_flap[p], p, 0, G_);
-    if (nlg > 0) put_pair_columns(G_lag[p], p, pairs_f, G_);
-  }
+  G_ = foreshortening_pair_columns(foreshortening_integrals(m, m.flap, radii), foreshortening_integrals(m, m.lag, radii));
   // Aerodynamic strips: the part of each strip outboard of r0, its load at the part's midpoint.
   for (int s = 0; s < m.n_stations(); ++s) {
     const auto& a = m.stations[s];

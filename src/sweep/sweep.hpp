@@ -140,8 +140,8 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& options);
 /// cases, sorted), and the scalar fields of trim.json prefixed "trim_". Numbers as written
 /// in the JSON (round-trip exact). A case without a folder has status "missing".
 /// Returns the number of rows whose status is not "ok"; `not_ok` (when given) receives their
-/// ids and "status: message"; `warnings` (when given) each case's case.json warnings, in sweep
-/// order (every rank's cases: what rank 0 reports under MPI).
+/// ids and "status: message"; `warnings` (when given) the case.json warnings of each case that
+/// has a case.json, in sweep order (every rank's cases: what rank 0 reports under MPI).
 int write_aggregate(const SweepSpec& spec, const std::string& dir,
                     std::vector<std::pair<std::string, std::string>>* not_ok = nullptr,
                     std::vector<std::vector<std::string>>* warnings = nullptr);
